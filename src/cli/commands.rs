@@ -1,0 +1,315 @@
+//! The subcommands.
+
+use std::fmt::Write as _;
+
+use clap::{Arg, ArgAction, ArgMatches, Command, value_parser};
+
+use super::output::{Col, Format, csv, json};
+use super::params::{add_param_args, setup_from};
+use super::CliError;
+use crate::model::map::{check_slips, even_grid};
+use crate::model::slip::operating_point;
+use crate::model::{Curve, StaticMap};
+use crate::sim::presets::{self, PresetGroup};
+use crate::sim::{Friction, Run, Setup, Summary, run};
+
+const ABOUT: &str = "tirelab: the dynamic tire/road friction models of Canudas de Wit & Tsiotras \
+                     (CDC 1999), headless. With no subcommand, opens the app.";
+
+fn format_arg() -> Arg {
+    Arg::new("format")
+        .long("format")
+        .value_parser(["csv", "json"])
+        .default_value("csv")
+        .help("Output format")
+}
+
+/// The whole command tree.
+pub fn command() -> Command {
+    Command::new("tirelab")
+        .about(ABOUT)
+        .version(env!("CARGO_PKG_VERSION"))
+        .subcommand_required(true)
+        .arg_required_else_help(true)
+        .subcommand(add_param_args(
+            Command::new("map")
+                .about("A μ–s curve of a static map at a fixed slip reference speed")
+                .arg(
+                    Arg::new("model")
+                        .long("model")
+                        .value_parser(StaticMap::ALL.map(StaticMap::name))
+                        .help("The map (default: the setup's static map, distributed (12))"),
+                )
+                .arg(
+                    Arg::new("v")
+                        .long("v")
+                        .value_name("m/s")
+                        .value_parser(value_parser!(f64))
+                        .allow_negative_numbers(true)
+                        .default_value("20")
+                        .help("Slip reference speed max(v, rω): v when braking, rω when driving"),
+                )
+                .arg(
+                    Arg::new("points")
+                        .long("points")
+                        .value_name("N")
+                        .value_parser(value_parser!(usize))
+                        .default_value("101")
+                        .help("An even grid of N slips on [0, s_max]"),
+                )
+                .arg(
+                    Arg::new("s-max")
+                        .long("s-max")
+                        .value_name("–")
+                        .value_parser(value_parser!(f64))
+                        .default_value("1")
+                        .help("Upper end of the grid"),
+                )
+                .arg(
+                    Arg::new("s")
+                        .long("s")
+                        .value_name("S1,S2,…")
+                        .conflicts_with("points")
+                        .help("Given slips instead of a grid"),
+                )
+                .arg(format_arg()),
+        ))
+        .subcommand(add_param_args(
+            Command::new("sim")
+                .about("A closed-loop (or open-loop) run of the one-wheel system (1)-(2)")
+                .arg(format_arg())
+                .arg(
+                    Arg::new("summary")
+                        .long("summary")
+                        .action(ArgAction::SetTrue)
+                        .help("Print the key figures instead of the time series"),
+                ),
+        ))
+        .subcommand(add_param_args(
+            Command::new("paper")
+                .about("The paper's numerical example: static (Fig. 4) vs dynamic (Fig. 5) friction")
+                .long_about(
+                    "Runs the traction controller on the static map (12) and on the lumped model \
+                     (4)-(5) with the same parameters (any flags apply to both) and compares them \
+                     as the paper's Section 4 does.",
+                ),
+        ))
+        .subcommand(Command::new("presets").about("List the named setups and their provenance"))
+        .subcommand(add_param_args(
+            Command::new("params").about("Print the setup the flags describe, as JSON for --params"),
+        ))
+}
+
+/// Run the matched subcommand.
+pub fn dispatch(m: &ArgMatches) -> Result<String, CliError> {
+    match m.subcommand() {
+        Some(("map", sub)) => map(sub),
+        Some(("sim", sub)) => sim(sub),
+        Some(("paper", sub)) => paper(sub),
+        Some(("presets", _)) => Ok(presets_list()),
+        Some(("params", sub)) => Ok(setup_from(sub)?.to_json() + "\n"),
+        _ => Err(CliError::usage("a subcommand is needed; see 'tirelab --help'")),
+    }
+}
+
+fn format_of(m: &ArgMatches) -> Format {
+    match m.get_one::<String>("format").map(String::as_str) {
+        Some("json") => Format::Json,
+        _ => Format::Csv,
+    }
+}
+
+fn map(m: &ArgMatches) -> Result<String, CliError> {
+    let setup = setup_from(m)?;
+    let model = m
+        .get_one::<String>("model")
+        .and_then(|n| StaticMap::from_name(n))
+        .unwrap_or(setup.scenario.static_map);
+    let speed = m.get_one::<f64>("v").copied().unwrap_or(20.0);
+    let curve = Curve { model, mode: setup.scenario.mode, speed, r: setup.wheel.r };
+    curve.validate().map_err(|e| CliError::usage(e.to_string()))?;
+    let slips = match m.get_one::<String>("s") {
+        Some(list) => {
+            let slips = list
+                .split(',')
+                .map(|x| {
+                    x.trim().parse::<f64>().map_err(|_| {
+                        CliError::usage(format!("--s takes comma-separated numbers, not '{}'", x.trim()))
+                    })
+                })
+                .collect::<Result<Vec<_>, _>>()?;
+            check_slips(&slips).map_err(|e| CliError::usage(e.to_string()))?;
+            slips
+        }
+        None => {
+            let points = m.get_one::<usize>("points").copied().unwrap_or(101);
+            let s_max = m.get_one::<f64>("s-max").copied().unwrap_or(1.0);
+            even_grid(points, s_max).map_err(|e| CliError::usage(e.to_string()))?
+        }
+    };
+    let tire = setup.tire();
+    let mut mu = vec![0.0; slips.len()];
+    curve.eval_into(&tire, &slips, &mut mu);
+    let fn_ = setup.wheel.normal_force();
+    let force: Vec<f64> = mu.iter().map(|x| x * fn_).collect();
+    let (v, omega): (Vec<f64>, Vec<f64>) =
+        slips.iter().map(|&s| operating_point(curve.mode, speed, s, curve.r)).unzip();
+    if let Some(i) = mu.iter().position(|x| !x.is_finite()) {
+        return Err(CliError::runtime(format!("μ is not finite at s = {}", slips[i])));
+    }
+    let cols = [
+        Col { name: "s", unit: "", data: &slips },
+        Col { name: "mu", unit: "", data: &mu },
+        Col { name: "F", unit: "N", data: &force },
+        Col { name: "v", unit: "m/s", data: &v },
+        Col { name: "omega", unit: "rad/s", data: &omega },
+    ];
+    Ok(match format_of(m) {
+        Format::Csv => csv(&cols),
+        Format::Json => {
+            let (s_peak, mu_peak) = curve.peak(&tire);
+            let meta = serde_json::json!({
+                "model": model.name(),
+                "mode": curve.mode.name(),
+                "speed": speed,
+                "peak": {"s": s_peak, "mu": mu_peak},
+                "setup": setup,
+            });
+            json(&cols, &meta)
+        }
+    })
+}
+
+fn simulate(setup: &Setup) -> Result<Run, CliError> {
+    run(setup).map_err(|e| match e {
+        crate::sim::SimError::Param(p) => CliError::usage(p.to_string()),
+        other => CliError::runtime(other.to_string()),
+    })
+}
+
+fn sim(m: &ArgMatches) -> Result<String, CliError> {
+    let setup = setup_from(m)?;
+    let r = simulate(&setup)?;
+    if m.get_flag("summary") {
+        return Ok(summary_text(&r));
+    }
+    let cols: Vec<Col<'_>> =
+        r.series.columns().iter().map(|c| Col { name: c.name, unit: c.unit, data: c.data }).collect();
+    Ok(match format_of(m) {
+        Format::Csv => csv(&cols),
+        Format::Json => {
+            let sum = Summary::of(&r);
+            let meta = serde_json::json!({
+                "steps": r.steps,
+                "rejected": r.rejected,
+                "summary": {
+                    "peak_force": sum.peak_force.0,
+                    "peak_time": sum.peak_force.1,
+                    "steady_force": sum.steady_force,
+                    "final_slip": sum.final_slip,
+                    "distance": sum.distance,
+                    "reach_bound": if sum.reach_bound.is_finite() { Some(sum.reach_bound) } else { None },
+                    "reach_time": sum.reach_time,
+                },
+                "setup": setup,
+            });
+            json(&cols, &meta)
+        }
+    })
+}
+
+fn describe(setup: &Setup) -> String {
+    let sc = &setup.scenario;
+    let friction = match sc.friction {
+        Friction::Static => format!("static {} friction", sc.static_map.label()),
+        f => format!("{} friction", f.name()),
+    };
+    format!(
+        "{friction}, {}, {} law, v(0) = {} m/s, 0–{} s",
+        sc.mode.name(),
+        setup.controller.law.name(),
+        sc.v0,
+        sc.t_end
+    )
+}
+
+fn summary_text(r: &Run) -> String {
+    let s = Summary::of(r);
+    let c = &r.setup.controller;
+    let mut out = String::new();
+    let _ = writeln!(out, "run          {} ({} steps, {} rejected)", describe(&r.setup), r.steps, r.rejected);
+    let _ = writeln!(out, "peak |F|     {:.1} N at t = {:.5} s (|μ| up to {:.3})", s.peak_force.0, s.peak_force.1, s.peak_mu);
+    let _ = writeln!(out, "steady F     {:.1} N (mean over the last 20 %)", s.steady_force);
+    let _ = writeln!(out, "final slip   {:.5} (s_d = {})", s.final_slip, c.s_d);
+    let _ = writeln!(out, "final v, rω  {:.4} m/s, {:.4} m/s", s.final_v, s.final_omega * r.setup.wheel.r);
+    let _ = writeln!(out, "distance     {:.4} m", s.distance);
+    match s.reach_time {
+        Some(t) => {
+            let _ = writeln!(out, "reaching     |S| in the layer at t = {t:.5} s (bound |S(0)|/η = {:.5} s)", s.reach_bound);
+        }
+        None if c.law.name() == "off" => {}
+        None => {
+            let _ = writeln!(out, "reaching     S never reached the layer (bound |S(0)|/η = {:.5} s)", s.reach_bound);
+        }
+    }
+    let _ = writeln!(out, "torque ripple {:.1} N m peak to peak over the last 20 %", s.torque_ripple);
+    out
+}
+
+fn paper(m: &ArgMatches) -> Result<String, CliError> {
+    let base = setup_from(m)?;
+    let mut stat = base;
+    stat.scenario.friction = Friction::Static;
+    let mut dynamic = base;
+    if dynamic.scenario.friction == Friction::Static {
+        dynamic.scenario.friction = Friction::Lumped;
+    }
+    let rs = simulate(&stat)?;
+    let rd = simulate(&dynamic)?;
+    let (a, b) = (Summary::of(&rs), Summary::of(&rd));
+    let mut out = String::new();
+    let _ = writeln!(out, "The paper's numerical example (Section 4), static vs dynamic friction\n");
+    let _ = writeln!(out, "static   (Fig. 4): {}", describe(&stat));
+    let _ = writeln!(out, "dynamic  (Fig. 5): {}\n", describe(&dynamic));
+    let _ = writeln!(out, "{:<34}{:>14}{:>14}", "", "static", "dynamic");
+    let row = |out: &mut String, name: &str, x: f64, y: f64, digits: usize| {
+        let _ = writeln!(out, "{name:<34}{x:>14.digits$}{y:>14.digits$}");
+    };
+    row(&mut out, "peak |F| (N)", a.peak_force.0, b.peak_force.0, 1);
+    row(&mut out, "time of peak (s)", a.peak_force.1, b.peak_force.1, 5);
+    row(&mut out, "steady-state F, last 20 % (N)", a.steady_force, b.steady_force, 1);
+    row(&mut out, "final slip", a.final_slip, b.final_slip, 5);
+    row(&mut out, "distance travelled (m)", a.distance, b.distance, 4);
+    row(&mut out, "final v (m/s)", a.final_v, b.final_v, 4);
+    let ratio = b.peak_force.0 / a.peak_force.0;
+    let _ = writeln!(out);
+    let _ = writeln!(
+        out,
+        "peak-force ratio dynamic/static: {ratio:.2} (the paper: \"more than three times\")"
+    );
+    let _ = writeln!(
+        out,
+        "steady-state force ratio: {:.2} (the paper: \"almost the same\")",
+        b.steady_force / a.steady_force
+    );
+    let _ = writeln!(
+        out,
+        "distance: the dynamic wheel went {:.4} m {} than the static one (the paper: longer)",
+        (b.distance - a.distance).abs(),
+        if b.distance > a.distance { "further" } else { "less far" }
+    );
+    Ok(out)
+}
+
+fn presets_list() -> String {
+    let mut out = String::new();
+    for group in [PresetGroup::Figure, PresetGroup::ParameterSet, PresetGroup::Surface] {
+        let _ = writeln!(out, "{}:", group.label());
+        for p in presets::all().iter().filter(|p| p.group == group) {
+            let _ = writeln!(out, "  {:<10} {}", p.name, p.title);
+            let _ = writeln!(out, "             {}", p.provenance.split_whitespace().collect::<Vec<_>>().join(" "));
+        }
+        let _ = writeln!(out);
+    }
+    out
+}

@@ -1,0 +1,162 @@
+//! The three dynamic friction models in their common form.
+//!
+//! For frozen `(v, ω)` every dynamic model here is affine in its state: with the relaxation rate
+//! `a = σ0|v_r|/g(v_r)` and a loss rate `c`,
+//!
+//! ```text
+//! ż_i = v_r − (a + c) z_i + c_up z_{i−1},      μ = (1/N) Σ (σ0 z_i + σ1 D_i) + σ2 v_r
+//! ```
+//!
+//! - lumped (4)-(5): one state, `c = 0`;
+//! - average lumped with κ: one state `z̄`, `c = κ r|ω|`;
+//! - N cells (13)-(17), upwind: `c = c_up = r|ω| N / L` and `z_0 = 0`.
+//!
+//! `D_i = ż_i`, except in the cells' bristle-rate reading where `D_i = v_r − a z_i`.
+
+use serde::{Deserialize, Serialize};
+
+use super::distributed::cell_transport_rate;
+use super::lugre::{kappa, relaxation_rate};
+use super::params::{Damping, LuGre};
+
+/// A dynamic friction model.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum DynamicModel {
+    /// Lumped LuGre (4)-(5).
+    #[default]
+    Lumped,
+    /// The average lumped model with κ (the trailing-edge term kept).
+    Kappa,
+    /// The N-cell discretisation of the distributed model (13)-(17), upwind.
+    Cells,
+}
+
+/// The rates of the affine form at one `(v_r, ω)`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Rates {
+    /// `v_r = rω − v` (m/s).
+    pub v_r: f64,
+    /// Relaxation rate `a = σ0 |v_r| / g(v_r)` (1/s).
+    pub a: f64,
+    /// Loss rate `c` (1/s): 0, `κ r|ω|`, or the cells' transport rate `r|ω|N/L`.
+    pub c: f64,
+}
+
+impl DynamicModel {
+    /// All three.
+    pub const ALL: [Self; 3] = [Self::Lumped, Self::Kappa, Self::Cells];
+
+    /// The name used on the command line and in JSON.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Lumped => "lumped",
+            Self::Kappa => "kappa",
+            Self::Cells => "cells",
+        }
+    }
+
+    /// How many states the model carries with these parameters.
+    pub fn states(self, p: &LuGre) -> usize {
+        match self {
+            Self::Lumped | Self::Kappa => 1,
+            Self::Cells => p.cells,
+        }
+    }
+
+    /// Whether state `i` is fed by state `i − 1` (transport along the patch).
+    pub fn transports(self) -> bool {
+        self == Self::Cells
+    }
+
+    /// The rates at `(v_r, ω)`.
+    #[inline]
+    pub fn rates(self, p: &LuGre, v_r: f64, omega: f64, r: f64) -> Rates {
+        let a = relaxation_rate(p, v_r);
+        let c = match self {
+            Self::Lumped => 0.0,
+            Self::Kappa => kappa(p, v_r, omega, r) * r * omega.abs(),
+            Self::Cells => cell_transport_rate(p, omega, r, p.cells),
+        };
+        Rates { v_r, a, c }
+    }
+
+    /// Whether `D_i = v_r − a z_i` (the bristle-rate reading, cells only) instead of `ż_i`.
+    #[inline]
+    fn bristle_damping(self, p: &LuGre) -> bool {
+        self == Self::Cells && p.damping == Damping::Bristle
+    }
+
+    /// Write `ż` for state `z` into `z_dot` (both of length [`Self::states`]) and return `μ`.
+    #[inline]
+    pub fn derivative(self, p: &LuGre, k: &Rates, z: &[f64], z_dot: &mut [f64]) -> f64 {
+        let up = if self.transports() { k.c } else { 0.0 };
+        let loss = k.a + k.c;
+        let bristle = self.bristle_damping(p);
+        let (mut prev, mut sum_z, mut sum_d) = (0.0, 0.0, 0.0);
+        for (zi, dzi) in z.iter().zip(z_dot.iter_mut()) {
+            let d = k.v_r - loss * zi + up * prev;
+            *dzi = d;
+            sum_z += zi;
+            sum_d += if bristle { k.v_r - k.a * zi } else { d };
+            prev = *zi;
+        }
+        let n = z.len() as f64;
+        (p.sigma0 * sum_z + p.sigma1 * sum_d) / n + p.sigma2 * k.v_r
+    }
+
+    /// The steady state for these rates: write it into `z` and return its `μ`. States are 0 where
+    /// nothing moves (`a + c = 0`).
+    pub fn steady_state(self, p: &LuGre, k: &Rates, z: &mut [f64]) -> f64 {
+        let up = if self.transports() { k.c } else { 0.0 };
+        let loss = k.a + k.c;
+        let bristle = self.bristle_damping(p);
+        let (mut prev, mut sum_z, mut sum_d) = (0.0, 0.0, 0.0);
+        for zi in z.iter_mut() {
+            *zi = if loss > 0.0 { (k.v_r + up * prev) / loss } else { 0.0 };
+            sum_z += *zi;
+            if bristle {
+                sum_d += k.v_r - k.a * *zi;
+            }
+            prev = *zi;
+        }
+        let n = z.len() as f64;
+        (p.sigma0 * sum_z + p.sigma1 * sum_d) / n + p.sigma2 * k.v_r
+    }
+
+    /// The mean deflection `z̄` of a state (the lumped `z` itself).
+    pub fn mean(z: &[f64]) -> f64 {
+        z.iter().sum::<f64>() / z.len().max(1) as f64
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::{distributed, lugre};
+    use super::*;
+
+    #[test]
+    fn steady_states_agree_with_the_scalar_forms() {
+        let p = LuGre { cells: 40, ..LuGre::default() };
+        let (r, omega) = (0.25, 70.0);
+        for &v_r in &[-4.0, -0.2, 0.0, 0.5, 6.0] {
+            let mut z1 = [0.0];
+            let k = DynamicModel::Lumped.rates(&p, v_r, omega, r);
+            let mu = DynamicModel::Lumped.steady_state(&p, &k, &mut z1);
+            assert!((mu - lugre::steady_mu(&p, v_r)).abs() < 1e-14);
+            let k = DynamicModel::Kappa.rates(&p, v_r, omega, r);
+            let mu = DynamicModel::Kappa.steady_state(&p, &k, &mut z1);
+            assert!((mu - lugre::kappa_steady_mu(&p, v_r, omega, r)).abs() < 1e-14);
+            let mut z = vec![0.0; 40];
+            let k = DynamicModel::Cells.rates(&p, v_r, omega, r);
+            let mu = DynamicModel::Cells.steady_state(&p, &k, &mut z);
+            let scalar = distributed::cells_steady_mu(&p, v_r, omega, r, 40);
+            assert!((mu - scalar).abs() < 1e-14);
+            // and the derivative vanishes there (partial reading: μ unchanged)
+            let mut dz = vec![0.0; 40];
+            let mu2 = DynamicModel::Cells.derivative(&p, &k, &z, &mut dz);
+            assert!(dz.iter().all(|d| d.abs() < 1e-12), "{dz:?}");
+            assert!((mu2 - mu).abs() < 1e-10);
+        }
+    }
+}

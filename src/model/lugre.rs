@@ -1,0 +1,116 @@
+//! The lumped LuGre model (4)-(5) and the average lumped model with κ (the 2003 correction).
+
+use super::numerics::{phi1, phi2, sgn};
+use super::params::{Kappa, LuGre};
+use super::stribeck::g;
+
+/// The bristle relaxation rate `a = σ0 |v_r| / g(v_r)` (1/s) of (4) and (6).
+#[inline]
+pub fn relaxation_rate(p: &LuGre, v_r: f64) -> f64 {
+    p.sigma0 * v_r.abs() / g(p, v_r)
+}
+
+/// (4): `ż = v_r − σ0 |v_r| z / g(v_r)` (m/s).
+#[inline]
+pub fn z_rate(p: &LuGre, v_r: f64, z: f64) -> f64 {
+    v_r - relaxation_rate(p, v_r) * z
+}
+
+/// (5) divided by `Fn`: `μ = σ0 z + σ1 ż + σ2 v_r`.
+#[inline]
+pub fn mu(p: &LuGre, v_r: f64, z: f64, z_dot: f64) -> f64 {
+    p.sigma0 * z + p.sigma1 * z_dot + p.sigma2 * v_r
+}
+
+/// Steady state of (4)-(5): `μ = sgn(v_r) g(v_r) + σ2 v_r`.
+#[inline]
+pub fn steady_mu(p: &LuGre, v_r: f64) -> f64 {
+    sgn(v_r) * g(p, v_r) + p.sigma2 * v_r
+}
+
+/// The relaxation ratio `L/Z = σ0 L |v_r| / (g(v_r) r|ω|)` of the distributed model, where
+/// `Z = r|ω| g / (σ0 |v_r|)` is the relaxation length. `0` when `v_r = 0` (no sliding, whatever
+/// ω) and `∞` when the wheel is locked (`ω = 0`, `v_r ≠ 0`).
+#[inline]
+pub fn relaxation_ratio(p: &LuGre, v_r: f64, omega: f64, r: f64) -> f64 {
+    if v_r == 0.0 {
+        return 0.0;
+    }
+    let transport = r * omega.abs();
+    if transport == 0.0 {
+        return f64::INFINITY;
+    }
+    p.sigma0 * p.patch_length * v_r.abs() / (g(p, v_r) * transport)
+}
+
+/// The matched `κ_ss` (1/m): `κ L = (1 − e^(−L/Z)) / (1 − (Z/L)(1 − e^(−L/Z)))`, which makes the
+/// average lumped model's steady state equal the distributed closed form (12, partial) exactly.
+/// `κ L` runs from 2 at small slip to 1 at full sliding.
+#[inline]
+pub fn kappa_ss(p: &LuGre, v_r: f64, omega: f64, r: f64) -> f64 {
+    let x = relaxation_ratio(p, v_r, omega, r);
+    // κL = q / (1 − q/x) with q = 1 − e^(−x); below x = 1 write it as φ₁/φ₂ (no cancellation).
+    let kappa_l = if x < 1.0 {
+        phi1(x) / phi2(x)
+    } else if x.is_infinite() {
+        1.0
+    } else {
+        let q = -(-x).exp_m1();
+        q / (1.0 - q / x)
+    };
+    kappa_l / p.patch_length
+}
+
+/// κ as chosen by the parameters: the constant, or `κ_ss(v_r, ω)`.
+#[inline]
+pub fn kappa(p: &LuGre, v_r: f64, omega: f64, r: f64) -> f64 {
+    match p.kappa {
+        Kappa::Constant(k) => k,
+        Kappa::SteadyState => kappa_ss(p, v_r, omega, r),
+    }
+}
+
+/// The average lumped model: `ż̄ = v_r − (σ0 |v_r| / g + κ r|ω|) z̄` (m/s).
+#[inline]
+pub fn kappa_z_rate(p: &LuGre, v_r: f64, omega: f64, r: f64, z_bar: f64) -> f64 {
+    v_r - (relaxation_rate(p, v_r) + kappa(p, v_r, omega, r) * r * omega.abs()) * z_bar
+}
+
+/// Steady state of the average lumped model: `z̄ = v_r / (σ0|v_r|/g + κ r|ω|)`,
+/// `μ = σ0 z̄ + σ2 v_r` (0 deflection when nothing moves).
+#[inline]
+pub fn kappa_steady_mu(p: &LuGre, v_r: f64, omega: f64, r: f64) -> f64 {
+    let rate = relaxation_rate(p, v_r) + kappa(p, v_r, omega, r) * r * omega.abs();
+    let z_bar = if rate > 0.0 { v_r / rate } else { 0.0 };
+    p.sigma0 * z_bar + p.sigma2 * v_r
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn lumped_steady_state_zeroes_the_rate() {
+        let p = LuGre::default();
+        for &v_r in &[-5.0, -0.1, 0.3, 7.0] {
+            let z = sgn(v_r) * g(&p, v_r) / p.sigma0;
+            assert!(z_rate(&p, v_r, z).abs() < 1e-14);
+            assert!((mu(&p, v_r, z, 0.0) - steady_mu(&p, v_r)).abs() < 1e-14);
+        }
+    }
+
+    #[test]
+    fn kappa_ss_runs_from_two_to_one_over_l() {
+        let p = LuGre::default();
+        let l = p.patch_length;
+        assert!((kappa_ss(&p, 1e-9, 80.0, 0.25) * l - 2.0).abs() < 1e-6);
+        assert!((kappa_ss(&p, 0.0, 80.0, 0.25) * l - 2.0).abs() < 1e-15);
+        assert!((kappa_ss(&p, 5.0, 0.0, 0.25) * l - 1.0).abs() < 1e-15);
+        // continuous across the switch between the two formulas at x = 1
+        let r = 0.25;
+        let omega = p.sigma0 * l * 1.0 / (g(&p, 1.0) * r); // x = 1 at v_r = 1
+        let below = kappa_ss(&p, 1.0 - 1e-9, omega, r);
+        let above = kappa_ss(&p, 1.0 + 1e-9, omega, r);
+        assert!((below - above).abs() < 1e-7);
+    }
+}

@@ -1,0 +1,118 @@
+//! μ–s curves: a static map evaluated along slip at a fixed slip reference speed, and its peak.
+
+use super::error::{ParamError, check_range};
+use super::slip::{Mode, operating_point};
+use super::spec::{UNBOUNDED, closed, open};
+use super::steady::{StaticMap, Tire};
+
+/// Most points one curve may have.
+pub const POINTS_MAX: usize = 1_000_000;
+/// Coarse grid used to bracket the peak before refining it.
+const PEAK_GRID: usize = 400;
+/// Golden-section iterations after bracketing (the bracket shrinks by 0.618 each time).
+const PEAK_REFINE: usize = 60;
+
+/// Where a curve is evaluated: the map, braking or driving, and the slip reference speed
+/// `max(v, rω)` (m/s).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Curve {
+    /// Which static map.
+    pub model: StaticMap,
+    /// Braking or driving.
+    pub mode: Mode,
+    /// Slip reference speed (m/s): the vehicle speed `v` when braking, `rω` when driving.
+    pub speed: f64,
+    /// Wheel radius (m).
+    pub r: f64,
+}
+
+impl Curve {
+    /// Check the curve's own inputs (the tire parameters are validated with the setup).
+    pub fn validate(&self) -> Result<(), ParamError> {
+        check_range("v", "m/s", self.speed, closed(0.0), closed(1e4))?;
+        check_range("r", "m", self.r, open(0.0), UNBOUNDED)
+    }
+
+    /// `μ` at slip `s ∈ [0, 1]` (signed like `v_r`: negative when braking).
+    #[inline]
+    pub fn mu(&self, tire: &Tire, s: f64) -> f64 {
+        let (v, omega) = operating_point(self.mode, self.speed, s.clamp(0.0, 1.0), self.r);
+        self.model.mu(tire, v, omega, self.r)
+    }
+
+    /// Evaluate at each slip of `slips` into `out` (equal lengths), without allocating.
+    pub fn eval_into(&self, tire: &Tire, slips: &[f64], out: &mut [f64]) {
+        for (s, mu) in slips.iter().zip(out.iter_mut()) {
+            *mu = self.mu(tire, *s);
+        }
+    }
+
+    /// The optimal slip: `argmax |μ|` on `[0, 1]` and `μ` there, bracketed on a grid and refined by
+    /// golden section (to ~1e-12 in slip for a unimodal peak).
+    pub fn peak(&self, tire: &Tire) -> (f64, f64) {
+        let f = |s: f64| self.mu(tire, s).abs();
+        let (mut best_i, mut best) = (0, f(0.0));
+        for i in 1..=PEAK_GRID {
+            let y = f(i as f64 / PEAK_GRID as f64);
+            if y > best {
+                (best_i, best) = (i, y);
+            }
+        }
+        let h = 1.0 / PEAK_GRID as f64;
+        let (mut lo, mut hi) = ((best_i as f64 - 1.0).max(0.0) * h, ((best_i + 1) as f64 * h).min(1.0));
+        let ratio = (5f64.sqrt() - 1.0) / 2.0;
+        let (mut a, mut b) = (hi - ratio * (hi - lo), lo + ratio * (hi - lo));
+        let (mut fa, mut fb) = (f(a), f(b));
+        for _ in 0..PEAK_REFINE {
+            if fa > fb {
+                hi = b;
+                (b, fb) = (a, fa);
+                a = hi - ratio * (hi - lo);
+                fa = f(a);
+            } else {
+                lo = a;
+                (a, fa) = (b, fb);
+                b = lo + ratio * (hi - lo);
+                fb = f(b);
+            }
+        }
+        let s = 0.5 * (lo + hi);
+        let (s, _) = [(s, f(s)), (best_i as f64 * h, best)]
+            .into_iter()
+            .fold((0.0, f64::NEG_INFINITY), |acc, c| if c.1 > acc.1 { c } else { acc });
+        (s, self.mu(tire, s))
+    }
+}
+
+/// An even grid of `points` slips on `[0, s_max]` (`points ≥ 2`).
+pub fn even_grid(points: usize, s_max: f64) -> Result<Vec<f64>, ParamError> {
+    if !(2..=POINTS_MAX).contains(&points) {
+        return Err(ParamError::new("points", "", format!("lie in [2, {POINTS_MAX}]"), points as f64));
+    }
+    check_range("s_max", "", s_max, open(0.0), closed(1.0))?;
+    let n = (points - 1) as f64;
+    Ok((0..points).map(|i| s_max * i as f64 / n).collect())
+}
+
+/// Check given slips: finite, in `[0, 1]`, at most [`POINTS_MAX`] of them.
+pub fn check_slips(slips: &[f64]) -> Result<(), ParamError> {
+    if slips.is_empty() || slips.len() > POINTS_MAX {
+        return Err(ParamError::new("s", "", format!("hold 1 to {POINTS_MAX} slips"), slips.len() as f64));
+    }
+    slips.iter().try_for_each(|&s| check_range("s", "", s, closed(0.0), closed(1.0)))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn grid_has_its_ends() {
+        let g = even_grid(5, 1.0).expect("grid");
+        assert_eq!(g, vec![0.0, 0.25, 0.5, 0.75, 1.0]);
+        assert!(even_grid(1, 1.0).is_err());
+        assert!(even_grid(10, 0.0).is_err());
+        assert!(check_slips(&[0.1, 1.2]).is_err());
+        assert!(check_slips(&[f64::NAN]).is_err());
+    }
+}

@@ -1,0 +1,95 @@
+//! The numbers a run is judged by: peak force, reaching time, final and steady-state values.
+//!
+//! The command line prints them and the app shows them beside the plots, from this one place.
+
+use super::control::Law;
+use super::run::Run;
+
+/// Fraction of the run, at its end, over which "steady-state" values are averaged.
+const STEADY_WINDOW: f64 = 0.2;
+
+/// Key figures of one run.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Summary {
+    /// Largest |F| (N) and when (s).
+    pub peak_force: (f64, f64),
+    /// Mean F over the last 20 % of the run (N).
+    pub steady_force: f64,
+    /// Mean slip over the last 20 % of the run (–, unsigned).
+    pub steady_slip: f64,
+    /// Final state: slip (unsigned), F (N), v (m/s), ω (rad/s), distance x (m).
+    pub final_slip: f64,
+    /// Final friction force (N).
+    pub final_force: f64,
+    /// Final speed (m/s).
+    pub final_v: f64,
+    /// Final wheel speed (rad/s).
+    pub final_omega: f64,
+    /// Distance travelled (m).
+    pub distance: f64,
+    /// The reaching bound `|S(0)|/η` of (21) (s); ∞ without a controller or with k = 0.
+    pub reach_bound: f64,
+    /// First time |S| is within the boundary layer (sat: Φ; sgn: 1e-6 m/s), if ever (s).
+    pub reach_time: Option<f64>,
+    /// Largest |μ| of the run.
+    pub peak_mu: f64,
+    /// Peak-to-peak torque over the last 20 % of the run (N m): the chattering.
+    pub torque_ripple: f64,
+}
+
+/// |S| below which the sgn law counts as on the sliding surface (m/s).
+const SGN_REACHED: f64 = 1e-6;
+
+impl Summary {
+    /// Summarise `run`.
+    pub fn of(run: &Run) -> Self {
+        let s = &run.series;
+        let n = s.len();
+        if n == 0 {
+            return Self::default();
+        }
+        let c = &run.setup.controller;
+        let mode = run.setup.scenario.mode;
+        let wheel = &run.setup.wheel;
+        let (mut peak_force, mut peak_mu) = ((0.0, 0.0), 0.0f64);
+        for i in 0..n {
+            if s.force[i].abs() > peak_force.0 {
+                peak_force = (s.force[i].abs(), s.t[i]);
+            }
+            peak_mu = peak_mu.max(s.mu[i].abs());
+        }
+        let t_end = s.t[n - 1];
+        let from = s.t.partition_point(|&t| t < (1.0 - STEADY_WINDOW) * t_end).min(n - 1);
+        let window = (n - from) as f64;
+        let steady_force = s.force[from..].iter().sum::<f64>() / window;
+        let steady_slip = s.s[from..].iter().map(|x| x.abs()).sum::<f64>() / window;
+        let (lo, hi) = s.torque[from..]
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &u| (a.min(u), b.max(u)));
+        let eta = c.eta(mode, wheel);
+        let (reach_bound, layer) = match c.law {
+            Law::Off => (f64::INFINITY, 0.0),
+            Law::Sat => (s.sliding[0].abs() / eta, c.phi),
+            Law::Sgn => (s.sliding[0].abs() / eta, SGN_REACHED),
+        };
+        let reach_time = if c.law == Law::Off {
+            None
+        } else {
+            s.sliding.iter().position(|x| x.abs() <= layer).map(|i| s.t[i])
+        };
+        Self {
+            peak_force,
+            steady_force,
+            steady_slip,
+            final_slip: s.s[n - 1].abs(),
+            final_force: s.force[n - 1],
+            final_v: s.v[n - 1],
+            final_omega: s.omega[n - 1],
+            distance: s.x[n - 1],
+            reach_bound: if reach_bound.is_finite() { reach_bound } else { f64::INFINITY },
+            reach_time,
+            peak_mu,
+            torque_ripple: hi - lo,
+        }
+    }
+}
