@@ -19,3 +19,8 @@ pub mod sim;
 
 #[cfg(feature = "cli")]
 pub mod cli;
+
+#[cfg(feature = "app")]
+pub mod app;
+#[cfg(feature = "app")]
+pub mod render;

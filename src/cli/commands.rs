@@ -257,13 +257,7 @@ fn summary_text(r: &Run) -> String {
 }
 
 fn paper(m: &ArgMatches) -> Result<String, CliError> {
-    let base = setup_from(m)?;
-    let mut stat = base;
-    stat.scenario.friction = Friction::Static;
-    let mut dynamic = base;
-    if dynamic.scenario.friction == Friction::Static {
-        dynamic.scenario.friction = Friction::Lumped;
-    }
+    let (stat, dynamic) = crate::sim::compare::pair(&setup_from(m)?);
     let rs = simulate(&stat)?;
     let rd = simulate(&dynamic)?;
     let (a, b) = (Summary::of(&rs), Summary::of(&rd));

@@ -1,0 +1,68 @@
+#!/usr/bin/env bash
+# The whole test suite, as CI runs it: formatting, lints (native and wasm32), the core without
+# GUI dependencies, every test with the UI snapshots on a software Vulkan adapter, the web build
+# with its size budget, and the browser end-to-end test on WebGL2 and WebGPU.
+#
+#   scripts/test.sh            everything
+#   scripts/test.sh --no-web   skip the web build and the browser test
+#
+# On a fresh Debian/Ubuntu machine it installs what it needs, each only when missing: chromium,
+# mesa-vulkan-drivers (lavapipe), the wasm32 target, wasm-bindgen-cli and wasm-opt (into .tools/),
+# and the node packages of web/.
+set -euo pipefail
+source "$(dirname "$0")/lib.sh"
+
+web=1
+for a in "$@"; do
+  case "$a" in
+    --no-web) web=0 ;;
+    -h|--help) sed -n '2,12p' "$0"; exit 0 ;;
+    *) die "unknown argument '$a' (see --help)" ;;
+  esac
+done
+
+start=$(date +%s)
+step() { say "[$(( $(date +%s) - start ))s] $*"; }
+
+# Caches of Mesa and Chromium go to a throw-away folder, not the home folder.
+scratch="$(mktemp -d)"
+trap 'rm -rf "$scratch"' EXIT
+export XDG_CACHE_HOME="$scratch/cache" XDG_CONFIG_HOME="$scratch/config" MESA_SHADER_CACHE_DIR="$scratch/mesa"
+export CARGO_TERM_COLOR="${CARGO_TERM_COLOR:-never}"
+
+step "system packages"
+apt_install mesa-vulkan-drivers libvulkan1 chromium fonts-liberation
+rustup component add clippy rustfmt >/dev/null 2>&1 || true
+ensure_wasm_target
+
+cd "$ROOT"
+step "cargo fmt --check"
+cargo fmt --all -- --check
+
+step "layering: the core has no GUI dependency"
+if cargo tree --no-default-features -e normal --prefix none | grep -E '^(egui|eframe|egui-wgpu|egui_plot|wgpu|winit) '; then
+  die "the core (--no-default-features) depends on a GUI crate"
+fi
+
+step "clippy, native"
+cargo clippy --all-targets -- -D warnings
+step "clippy, native, core only"
+cargo clippy --no-default-features --lib -- -D warnings
+step "clippy, wasm32"
+cargo clippy --target wasm32-unknown-unknown --lib --bins -- -D warnings
+
+step "tests, core only (--no-default-features)"
+cargo test --no-default-features
+step "tests, everything (UI snapshots on lavapipe)"
+cargo test
+
+if [ "$web" = 1 ]; then
+  step "web build"
+  "$ROOT/scripts/web.sh" build
+  step "web size budget"
+  "$ROOT/scripts/budget.sh"
+  step "browser end-to-end test (WebGL2 and WebGPU)"
+  ensure_node_packages
+  node "$ROOT/web/e2e.mjs" "$ROOT/dist"
+fi
+step "all tests passed"

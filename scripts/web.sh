@@ -1,0 +1,54 @@
+#!/usr/bin/env bash
+# Build the web app into dist/ and (by default) serve it on 127.0.0.1.
+#
+#   scripts/web.sh [serve] [--port N]   build, then serve dist/ (default port 8080)
+#   scripts/web.sh build                build only
+#
+# On a fresh machine it first installs what it needs: the wasm32 target, a wasm-bindgen-cli that
+# matches Cargo.lock exactly (into .tools/), and the node packages of web/ (wasm-opt).
+set -euo pipefail
+source "$(dirname "$0")/lib.sh"
+
+cmd=serve
+port=8080
+while [ $# -gt 0 ]; do
+  case "$1" in
+    build|serve) cmd="$1" ;;
+    --port) port="${2:?--port needs a number}"; shift ;;
+    --port=*) port="${1#--port=}" ;;
+    -h|--help) sed -n '2,8p' "$0"; exit 0 ;;
+    *) die "unknown argument '$1' (see --help)" ;;
+  esac
+  shift
+done
+[[ "$port" =~ ^[0-9]+$ ]] && [ "$port" -ge 1 ] && [ "$port" -le 65535 ] || die "--port must be a number in 1..65535, not '$port'"
+
+ensure_wasm_target
+ensure_wasm_bindgen
+ensure_node_packages
+
+cd "$ROOT"
+say "building the wasm (profile web)"
+cargo build --profile web --target wasm32-unknown-unknown --bin tirelab
+out="$ROOT/dist"
+rm -rf "$out.tmp" && mkdir -p "$out.tmp"
+wasm-bindgen --target web --no-typescript --out-dir "$out.tmp" \
+  "$ROOT/target/wasm32-unknown-unknown/web/tirelab.wasm"
+say "optimising with wasm-opt"
+"$ROOT/web/node_modules/.bin/wasm-opt" -Oz --enable-bulk-memory --enable-nontrapping-float-to-int \
+  --enable-sign-ext --enable-reference-types --enable-multivalue --enable-mutable-globals \
+  "$out.tmp/tirelab_bg.wasm" -o "$out.tmp/tirelab_bg.opt.wasm"
+mv "$out.tmp/tirelab_bg.opt.wasm" "$out.tmp/tirelab_bg.wasm"
+cp "$ROOT/index.html" "$ROOT/web/main.js" "$ROOT/web/manifest.json" "$out.tmp/"
+cp "$ROOT/assets/favicon.ico" "$ROOT/assets/icon-192.png" "$ROOT/assets/icon-512.png" "$out.tmp/"
+hash="$(cat "$out.tmp/tirelab_bg.wasm" "$out.tmp/tirelab.js" "$out.tmp/index.html" "$out.tmp/main.js" | sha256sum | cut -c1-16)"
+sed "s/__BUILD_HASH__/$hash/" "$ROOT/web/sw.js" > "$out.tmp/sw.js"
+rm -rf "$out" && mv "$out.tmp" "$out"
+raw=$(stat -c %s "$out/tirelab_bg.wasm")
+gz=$(gzip -9 -c "$out/tirelab_bg.wasm" | wc -c)
+say "dist/ ready: tirelab_bg.wasm $raw bytes ($gz gzipped), build $hash"
+
+if [ "$cmd" = serve ]; then
+  say "serving dist/ on http://127.0.0.1:$port/ (Ctrl+C stops)"
+  exec python3 -m http.server --bind 127.0.0.1 --directory "$out" "$port"
+fi

@@ -1,0 +1,171 @@
+//! What the views show, computed from the state by the core — exactly as the command line
+//! computes it — and recomputed only when its inputs change.
+
+use egui_plot::PlotPoint;
+
+use super::state::{Family, MapsSettings};
+use crate::model::presets::surfaces;
+use crate::model::{Curve, StaticMap, Tire};
+use crate::sim::compare::{Comparison, compare};
+use crate::sim::{Setup, Summary};
+
+/// Points per μ–s curve.
+pub const CURVE_POINTS: usize = 401;
+/// The θ family of Fig. 3.
+pub const THETAS: [f64; 4] = [1.0, 0.8, 0.6, 0.4];
+/// The speed family (m/s).
+pub const SPEEDS: [f64; 4] = [5.0, 10.0, 20.0, 40.0];
+/// Tolerance on `|μ| > θμs` before a curve is flagged unphysical.
+const BOUND_SLACK: f64 = 1e-9;
+
+/// One curve of the μ–s view.
+#[derive(Clone, Debug)]
+pub struct CurveData {
+    /// Legend label.
+    pub label: String,
+    /// Index into the palette.
+    pub color: usize,
+    /// Whether it is the curve the sliders edit (drawn bold).
+    pub primary: bool,
+    /// `(s, μ)` with μ signed like v_r.
+    pub points: Vec<PlotPoint>,
+    /// The optimal slip and μ there.
+    pub peak: (f64, f64),
+    /// The model, for the unphysical check.
+    pub model: StaticMap,
+    /// The largest `|μ|` above the bound `θμs`, when there is one (LuGre models only).
+    pub excess: Option<f64>,
+}
+
+/// The comparison runs and their key numbers.
+pub struct Runs {
+    /// Both runs.
+    pub runs: Comparison,
+    /// Summary of the static run.
+    pub fixed: Summary,
+    /// Summary of the dynamic run.
+    pub dynamic: Summary,
+}
+
+/// Cached results.
+#[derive(Default)]
+pub struct Derived {
+    maps_key: Option<(Tire, f64, MapsSettings)>,
+    /// The μ–s curves.
+    pub curves: Vec<CurveData>,
+    runs_key: Option<Setup>,
+    /// The comparison, or why it failed.
+    pub runs: Option<Result<Runs, String>>,
+    /// Milliseconds the last recomputation of the maps took.
+    pub maps_ms: f64,
+    /// Milliseconds the last recomputation of the runs took.
+    pub runs_ms: f64,
+}
+
+impl Derived {
+    /// Bring the curves up to date with `setup` and `maps`.
+    pub fn update_maps(&mut self, setup: &Setup, maps: &MapsSettings) {
+        let key = (setup.tire(), setup.wheel.r, *maps);
+        if self.maps_key == Some(key) {
+            return;
+        }
+        let start = web_time::Instant::now();
+        self.curves = curves(setup, maps);
+        self.maps_key = Some(key);
+        self.maps_ms = start.elapsed().as_secs_f64() * 1e3;
+    }
+
+    /// Bring the comparison runs up to date with `setup`.
+    pub fn update_runs(&mut self, setup: &Setup) {
+        if self.runs_key == Some(*setup) {
+            return;
+        }
+        let start = web_time::Instant::now();
+        self.runs = Some(compare(setup).map_err(|e| e.to_string()).map(|runs| Runs {
+            fixed: Summary::of(&runs.fixed),
+            dynamic: Summary::of(&runs.dynamic),
+            runs,
+        }));
+        self.runs_key = Some(*setup);
+        self.runs_ms = start.elapsed().as_secs_f64() * 1e3;
+    }
+
+    /// The comparison when it succeeded.
+    pub fn ok_runs(&self) -> Option<&Runs> {
+        self.runs.as_ref().and_then(|r| r.as_ref().ok())
+    }
+}
+
+fn curve(tire: &Tire, c: &Curve, label: String, color: usize, primary: bool, magnitude: bool) -> CurveData {
+    let points = (0..CURVE_POINTS)
+        .map(|i| {
+            let s = i as f64 / (CURVE_POINTS - 1) as f64;
+            let mu = c.mu(tire, s);
+            PlotPoint::new(s, if magnitude { mu.abs() } else { mu })
+        })
+        .collect::<Vec<_>>();
+    let bound = tire.lugre.mu_max();
+    let worst = points.iter().fold(0.0f64, |m, p| m.max(p.y.abs()));
+    let excess = (c.model.is_lugre() && worst > bound * (1.0 + BOUND_SLACK)).then_some(worst);
+    let (s_peak, mu_peak) = c.peak(tire);
+    let peak = (s_peak, if magnitude { mu_peak.abs() } else { mu_peak });
+    CurveData { label, color, primary, points, peak, model: c.model, excess }
+}
+
+/// The curves of the μ–s view for these settings.
+pub fn curves(setup: &Setup, maps: &MapsSettings) -> Vec<CurveData> {
+    let tire = setup.tire();
+    let base = Curve { model: maps.model, mode: maps.mode, speed: maps.speed, r: setup.wheel.r };
+    let m = maps.magnitude;
+    match maps.family {
+        Family::Surfaces => {
+            let c = Curve { model: StaticMap::Pacejka, ..base };
+            let mut v = vec![curve(&tire, &c, "current B, C, D, E".into(), 0, true, m)];
+            for (i, (_, title, set)) in surfaces().into_iter().enumerate() {
+                let t = Tire { pacejka: set, ..tire };
+                v.push(curve(&t, &c, title.to_string(), i + 1, false, m));
+            }
+            v
+        }
+        Family::Theta => {
+            let mut v = vec![curve(
+                &tire,
+                &base,
+                format!("{} θ = {} (current)", maps.model.label(), setup.lugre.theta),
+                0,
+                true,
+                m,
+            )];
+            for (i, theta) in THETAS.into_iter().enumerate() {
+                let mut t = tire;
+                t.lugre.theta = theta;
+                v.push(curve(&t, &base, format!("θ = {theta}"), i + 1, false, m));
+            }
+            v
+        }
+        Family::Speed => {
+            let mut v = vec![curve(
+                &tire,
+                &base,
+                format!("{} at {} m/s (current)", maps.model.label(), maps.speed),
+                0,
+                true,
+                m,
+            )];
+            for (i, speed) in SPEEDS.into_iter().enumerate() {
+                let c = Curve { speed, ..base };
+                v.push(curve(&tire, &c, format!("{speed} m/s"), i + 1, false, m));
+            }
+            v
+        }
+        Family::Models => StaticMap::ALL
+            .into_iter()
+            .enumerate()
+            .filter(|(i, _)| maps.overlay[*i])
+            .map(|(i, model)| {
+                let c = Curve { model, ..base };
+                curve(&tire, &c, model.label().to_string(), i, model == maps.model, m)
+            })
+            .collect(),
+    }
+}

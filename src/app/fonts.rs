@@ -1,0 +1,30 @@
+//! The app's fonts: subsets of Noto (SIL OFL 1.1, see `assets/fonts/LICENSE.txt`) covering the
+//! Latin, Greek and mathematical characters tirelab shows — about a fifth of egui's default fonts,
+//! which matters for the size of the web build.
+
+use std::sync::Arc;
+
+use egui::{FontData, FontDefinitions, FontFamily};
+
+const SANS: &[u8] = include_bytes!("../../assets/fonts/NotoSans-Subset.ttf");
+const MONO: &[u8] = include_bytes!("../../assets/fonts/NotoSansMono-Subset.ttf");
+const MATH: &[u8] = include_bytes!("../../assets/fonts/NotoSansMath-Subset.ttf");
+const SYMBOLS: &[u8] = include_bytes!("../../assets/fonts/NotoSansSymbols2-Subset.ttf");
+
+/// The font definitions: Noto Sans with math and symbol fallbacks; Noto Sans Mono likewise.
+pub fn definitions() -> FontDefinitions {
+    let mut defs = FontDefinitions::empty();
+    for (name, bytes) in [("sans", SANS), ("mono", MONO), ("math", MATH), ("symbols", SYMBOLS)] {
+        defs.font_data.insert(name.to_owned(), Arc::new(FontData::from_static(bytes)));
+    }
+    let fallbacks = ["math", "symbols"].map(str::to_owned);
+    let family = |first: &str| std::iter::once(first.to_owned()).chain(fallbacks.clone()).collect();
+    defs.families.insert(FontFamily::Proportional, family("sans"));
+    defs.families.insert(FontFamily::Monospace, family("mono"));
+    defs
+}
+
+/// Install the fonts in `ctx`.
+pub fn install(ctx: &egui::Context) {
+    ctx.set_fonts(definitions());
+}

@@ -1,0 +1,52 @@
+//! "What am I looking at": the short texts that make each view explain itself.
+
+use egui::{Frame, RichText, Ui};
+
+/// The μ–s view.
+pub const MAPS: &str = "\
+The friction coefficient μ = F/Fn against the slip s (3) — how much the tire slides relative to \
+rolling, from 0 (pure rolling) to 1 (locked wheel, or spinning in place). Static maps such as the \
+magic formula are fitted to measurements like these (Fig. 1). The LuGre models (4)-(7) give such \
+curves as their steady state: the distributed one in closed form (12), which depends on the road \
+factor θ (Fig. 3) and on the speed, unlike the magic formula. The dot marks the optimal slip s*, \
+where traction is largest; the grey line is the controller's target s_d.
+Try: pick 'road factor θ (Fig. 3)' with braking at 20 m/s; then raise σ0 from 40 to 200 for the \
+familiar peaked shape; overlay all models to see the lumped model's steady state sit far above \
+the distributed one at small slip, and κ-lumped close that gap; switch σ1's reading to 'bristle \
+rate' to see the 1999 γ term make |μ| unphysical.";
+
+/// The time view.
+pub const TIME: &str = "\
+The sliding-mode traction controller (18) drives S = (s − s_d)·rω to zero (20)-(21) from the \
+paper's initial torque, once with friction from the static map (Fig. 4) and once from the dynamic \
+lumped model (Fig. 5), same parameters. Both settle at the same slip, but the dynamic friction \
+force overshoots during the first milliseconds — the bristles and the σ1 damping carry force that \
+a static map cannot — and the vehicle ends up further (Fig. 6).
+Try: drag the cursor across the plots; change the law to sgn to see the torque chatter; let the \
+controller believe the magic formula (F̂) while the wheel obeys the dynamic model.";
+
+/// The wheel view.
+pub const WHEEL: &str = "\
+Both wheels of the comparison at true scale, rolling along their own road with distance markers \
+every metre. The dot is a point of the rim that started at the contact point; its trace is a \
+cycloid when the wheel rolls (v = rω), a circle when it spins in place (v = 0), and a looping \
+trochoid in between — the paper's Fig. 6. The slip at any moment is how far the trace is from a \
+cycloid.
+Try: play at 1/20 speed and watch the start, where the torque spins the wheel up; scrub with the \
+slider; compare where the two wheels are at t = 0.3 s.";
+
+/// A framed help text with a heading.
+pub fn panel(ui: &mut Ui, text: &str) {
+    Frame::group(ui.style()).show(ui, |ui| {
+        ui.set_width(ui.available_width());
+        let (body, tryit) = text.split_once("\nTry:").unwrap_or((text, ""));
+        ui.label(RichText::new("What am I looking at?").strong());
+        ui.label(body.split_whitespace().collect::<Vec<_>>().join(" "));
+        if !tryit.is_empty() {
+            ui.label(
+                RichText::new(format!("Try: {}", tryit.split_whitespace().collect::<Vec<_>>().join(" ")))
+                    .italics(),
+            );
+        }
+    });
+}

@@ -1,0 +1,119 @@
+//! The μ–s view: static maps over slip, their families over θ and speed, the models overlaid,
+//! the optimal slip and the desired slip.
+
+use egui::{RichText, Ui};
+use egui_plot::{Legend, Line, Plot, Points, VLine};
+
+use super::derived::Derived;
+use super::help;
+use super::state::{Family, MapsSettings};
+use super::theme;
+use crate::model::{Mode, StaticMap};
+use crate::sim::Setup;
+
+/// Draw the view.
+pub fn show(ui: &mut Ui, setup: &mut Setup, maps: &mut MapsSettings, derived: &Derived, show_help: bool) {
+    if show_help {
+        help::panel(ui, help::MAPS);
+    }
+    ui.horizontal_wrapped(|ui| {
+        egui::ComboBox::from_id_salt("family")
+            .selected_text(maps.family.label())
+            .show_ui(ui, |ui| {
+                for f in Family::ALL {
+                    ui.selectable_value(&mut maps.family, f, f.label());
+                }
+            })
+            .response
+            .on_hover_text("Which family of curves to draw.");
+        if matches!(maps.family, Family::Theta | Family::Speed | Family::Models) {
+            egui::ComboBox::from_id_salt("map_model")
+                .selected_text(maps.model.label())
+                .show_ui(ui, |ui| {
+                    for m in StaticMap::ALL {
+                        ui.selectable_value(&mut maps.model, m, m.label());
+                    }
+                })
+                .response
+                .on_hover_text("The model the family is drawn for (bold in the overlay).");
+        }
+        ui.checkbox(&mut maps.magnitude, "|μ|")
+            .on_hover_text("Plot |μ| (braking curves positive, as in Fig. 3) instead of μ signed like v_r");
+        ui.selectable_value(&mut maps.mode, Mode::Braking, "braking");
+        ui.selectable_value(&mut maps.mode, Mode::Driving, "driving");
+        ui.add(
+            egui::Slider::new(&mut maps.speed, 0.5..=60.0)
+                .logarithmic(true)
+                .text(if maps.mode == Mode::Braking { "v m/s" } else { "rω m/s" }),
+        )
+        .on_hover_text(
+            "The slip reference speed max(v, rω) the curves are drawn at: the vehicle speed \
+             when braking, the wheel's surface speed when driving. The LuGre curves depend on \
+             it; the magic formula does not.",
+        );
+    });
+    if maps.family == Family::Models {
+        ui.horizontal_wrapped(|ui| {
+            ui.label("show:");
+            for (i, m) in StaticMap::ALL.into_iter().enumerate() {
+                ui.checkbox(&mut maps.overlay[i], m.label());
+            }
+        });
+    }
+
+    let primary = derived.curves.iter().find(|c| c.primary);
+    ui.horizontal_wrapped(|ui| {
+        if let Some(c) = primary {
+            ui.label(format!("optimal slip s* = {:.4}, μ* = {:.4}", c.peak.0, c.peak.1));
+            let sd_ok = c.peak.0 > 0.0 && c.peak.0 < 1.0;
+            if ui
+                .add_enabled(sd_ok, egui::Button::new("set s_d = s*"))
+                .on_hover_text("Use the optimal slip of the bold curve as the controller's s_d (18).")
+                .clicked()
+            {
+                setup.controller.s_d = c.peak.0.clamp(0.001, 0.999);
+            }
+        }
+        ui.label(format!("s_d = {}", setup.controller.s_d));
+    });
+    for c in derived.curves.iter().filter(|c| c.excess.is_some()) {
+        ui.label(
+            RichText::new(format!(
+                "⚠ {}: |μ| reaches {:.3} > θμs = {:.3} — unphysical (the bristle-rate reading with \
+                 σ1 = {} s/m?)",
+                c.label,
+                c.excess.unwrap_or(0.0),
+                setup.lugre.mu_max(),
+                setup.lugre.sigma1
+            ))
+            .color(theme::WARN),
+        );
+    }
+
+    let sign = maps.mode.sign();
+    let s_d = setup.controller.s_d;
+    Plot::new("mu_s")
+        .legend(Legend::default())
+        .x_axis_label("slip s")
+        .y_axis_label(if maps.magnitude { "|μ| = |F|/Fn" } else if sign < 0.0 { "μ = F/Fn (braking: negative)" } else { "μ = F/Fn" })
+        .include_x(0.0)
+        .include_x(1.0)
+        .include_y(0.0)
+        .allow_scroll(false)
+        .show(ui, |plot| {
+            // the curve the sliders edit goes on top
+            for c in derived.curves.iter().filter(|c| !c.primary).chain(derived.curves.iter().filter(|c| c.primary)) {
+                let color = theme::curve(c.color);
+                let width = if c.primary { 2.5 } else { 1.5 };
+                plot.line(Line::new(c.label.clone(), c.points.as_slice()).color(color).width(width));
+            }
+            if let Some(c) = primary {
+                plot.points(
+                    Points::new("optimal slip s*", vec![[c.peak.0, c.peak.1]])
+                        .radius(5.0)
+                        .color(theme::curve(c.color)),
+                );
+            }
+            plot.vline(VLine::new("desired slip s_d", s_d).color(egui::Color32::GRAY));
+        });
+}

@@ -1,0 +1,124 @@
+//! The web entry point: start eframe on the page's canvas, replace the loading text, and show the
+//! panic message instead of a frozen canvas.
+
+use wasm_bindgen::JsCast as _;
+use wasm_bindgen::JsValue;
+
+thread_local! {
+    /// The graphics backend eframe chose (`BrowserWebGpu` or `Gl`).
+    static BACKEND: std::cell::RefCell<String> = const { std::cell::RefCell::new(String::new()) };
+}
+
+/// Remember which backend the renderer runs on (published with the stats).
+pub fn set_backend(name: String) {
+    BACKEND.with(|b| *b.borrow_mut() = name);
+}
+
+/// Start the app on `<canvas id="tirelab_canvas">`.
+pub fn start() {
+    eframe::WebLogger::init(log::LevelFilter::Warn).ok();
+    wasm_bindgen_futures::spawn_local(async {
+        let Some(document) = web_sys::window().and_then(|w| w.document()) else { return };
+        let Some(canvas) = document
+            .get_element_by_id("tirelab_canvas")
+            .and_then(|e| e.dyn_into::<web_sys::HtmlCanvasElement>().ok())
+        else {
+            set_status(&document, "tirelab: the page has no canvas to draw on.", true);
+            return;
+        };
+        let runner = eframe::WebRunner::new();
+        let result = runner
+            .start(
+                canvas,
+                eframe::WebOptions::default(),
+                Box::new(|cc| Ok(Box::new(super::TireLab::new(cc)))),
+            )
+            .await;
+        match result {
+            Ok(()) => {
+                if let Some(loading) = document.get_element_by_id("loading") {
+                    loading.remove();
+                }
+                watch_for_panic(runner, document);
+            }
+            Err(e) => set_status(
+                &document,
+                &format!("tirelab could not start: {}", e.as_string().unwrap_or_else(|| format!("{e:?}"))),
+                true,
+            ),
+        }
+    });
+}
+
+fn set_status(document: &web_sys::Document, text: &str, error: bool) {
+    if let Some(el) = document.get_element_by_id("loading") {
+        el.set_text_content(Some(text));
+        if error {
+            let _ = el.set_attribute("class", "error");
+        }
+    }
+}
+
+/// Poll for a panic and show its message (eframe stops painting after one).
+fn watch_for_panic(runner: eframe::WebRunner, document: web_sys::Document) {
+    let Some(window) = web_sys::window() else { return };
+    let closure = wasm_bindgen::closure::Closure::<dyn FnMut()>::new(move || {
+        if let Some(summary) = runner.panic_summary() {
+            if let Some(el) = document.get_element_by_id("panic") {
+                if el.get_attribute("hidden").is_some() {
+                    if let Some(msg) = document.get_element_by_id("panic_message") {
+                        msg.set_text_content(Some(&summary.message()));
+                    }
+                    let _ = el.remove_attribute("hidden");
+                }
+            }
+        }
+    });
+    let _ = window.set_interval_with_callback_and_timeout_and_arguments_0(
+        closure.as_ref().unchecked_ref(),
+        500,
+    );
+    closure.forget();
+}
+
+/// Publish the diagnostics line to JS as `window.tirelabStats` (read by the end-to-end test).
+pub fn publish_stats(
+    frame_ms: f64,
+    derived: &super::Derived,
+    widgets: &super::probe::Probe,
+    notice: Option<&str>,
+) {
+    let Some(window) = web_sys::window() else { return };
+    let obj = js_sys::Object::new();
+    let set = |k: &str, v: f64| {
+        let _ = js_sys::Reflect::set(&obj, &JsValue::from_str(k), &JsValue::from_f64(v));
+    };
+    set("frameMs", frame_ms);
+    set("mapsMs", derived.maps_ms);
+    set("runsMs", derived.runs_ms);
+    let frames = js_sys::Reflect::get(&window, &JsValue::from_str("tirelabStats"))
+        .ok()
+        .and_then(|o| js_sys::Reflect::get(&o, &JsValue::from_str("frames")).ok())
+        .and_then(|v| v.as_f64())
+        .unwrap_or(0.0);
+    set("frames", frames + 1.0);
+    let rects = js_sys::Object::new();
+    for (name, r) in &widgets.0 {
+        let a = js_sys::Array::of4(
+            &JsValue::from_f64(f64::from(r.min.x)),
+            &JsValue::from_f64(f64::from(r.min.y)),
+            &JsValue::from_f64(f64::from(r.width())),
+            &JsValue::from_f64(f64::from(r.height())),
+        );
+        let _ = js_sys::Reflect::set(&rects, &JsValue::from_str(name), &a);
+    }
+    let _ = js_sys::Reflect::set(&obj, &JsValue::from_str("widgets"), &rects);
+    let _ = js_sys::Reflect::set(
+        &obj,
+        &JsValue::from_str("notice"),
+        &notice.map_or(JsValue::NULL, JsValue::from_str),
+    );
+    let backend = BACKEND.with(|b| b.borrow().clone());
+    let _ = js_sys::Reflect::set(&obj, &JsValue::from_str("backend"), &JsValue::from_str(&backend));
+    let _ = js_sys::Reflect::set(&window, &JsValue::from_str("tirelabStats"), &obj);
+}

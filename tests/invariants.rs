@@ -1,0 +1,192 @@
+//! MODEL.md's invariants, with real tolerances.
+
+use tirelab::model::distributed::{cells_steady_mu, steady_mu};
+use tirelab::model::lugre::{kappa_ss, kappa_steady_mu, relaxation_ratio};
+use tirelab::model::map::Curve;
+use tirelab::model::presets::surfaces;
+use tirelab::model::slip::operating_point;
+use tirelab::model::{Damping, DynamicModel, Kappa, LuGre, Mode, Pacejka, StaticMap, Tire, lugre, pacejka, stribeck};
+use tirelab::sim::{Friction, Integrator, Law, Setup, presets, run};
+
+/// Operating points `(v_r, ω)` covering driving and braking, small and large slip, r = 0.25 m.
+fn operating_points() -> Vec<(f64, f64)> {
+    let mut v = Vec::new();
+    for mode in Mode::ALL {
+        for &speed in &[2.0, 20.0] {
+            for &s in &[0.01, 0.1, 0.4, 0.9] {
+                let (vv, w) = operating_point(mode, speed, s, 0.25);
+                v.push((0.25 * w - vv, w));
+            }
+        }
+    }
+    v
+}
+
+#[test]
+fn n_cell_steady_state_converges_to_the_closed_form_at_first_order() {
+    for damping in Damping::ALL {
+        let p = LuGre { damping, sigma0: 200.0, sigma1: 0.25, ..LuGre::default() };
+        for (v_r, omega) in operating_points() {
+            let exact = steady_mu(&p, v_r, omega, 0.25);
+            let errors: Vec<f64> = [100, 200, 400, 800]
+                .iter()
+                .map(|&n| (cells_steady_mu(&p, v_r, omega, 0.25, n) - exact).abs())
+                .collect();
+            let scale = exact.abs().max(1e-3);
+            assert!(errors[3] < 2e-2 * scale, "{damping:?} v_r={v_r} ω={omega}: {errors:?}");
+            if errors[0] > 1e-9 * scale {
+                for w in errors.windows(2) {
+                    let order = (w[0] / w[1]).log2();
+                    assert!((0.85..1.15).contains(&order), "{damping:?} v_r={v_r} ω={omega}: order {order}, {errors:?}");
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn kappa_ss_reproduces_the_closed_form_to_rounding() {
+    for sigma0 in [40.0, 200.0, 1000.0] {
+        let p = LuGre { sigma0, kappa: Kappa::SteadyState, ..LuGre::default() };
+        for (v_r, omega) in operating_points() {
+            let a = kappa_steady_mu(&p, v_r, omega, 0.25);
+            let b = steady_mu(&p, v_r, omega, 0.25);
+            assert!((a - b).abs() <= 1e-13 * b.abs().max(1e-12), "σ0={sigma0} v_r={v_r} ω={omega}: {a} vs {b}");
+        }
+        // κL = 2 at small slip, 1 at full sliding
+        let small = kappa_ss(&p, 1e-9, 80.0, 0.25) * p.patch_length;
+        let locked = kappa_ss(&p, -20.0, 0.0, 0.25) * p.patch_length;
+        assert!((small - 2.0).abs() < 1e-6 && (locked - 1.0).abs() < 1e-15);
+        assert!(relaxation_ratio(&p, -20.0, 0.0, 0.25).is_infinite());
+    }
+}
+
+#[test]
+fn lumped_model_sits_far_above_the_distributed_one_at_small_slip_and_kappa_closes_the_gap() {
+    let p = LuGre::default();
+    let (v_r, omega) = (0.02 * 20.0, 80.0);
+    let lumped = lugre::steady_mu(&p, v_r);
+    let distributed = steady_mu(&p, v_r, omega, 0.25);
+    let kappa = kappa_steady_mu(&p, v_r, omega, 0.25);
+    assert!(lumped > 3.0 * distributed, "{lumped} vs {distributed}");
+    assert!((kappa - distributed).abs() < 1e-12);
+    let constant = LuGre { kappa: Kappa::Constant(1.4 / p.patch_length), ..p };
+    let approx = kappa_steady_mu(&constant, v_r, omega, 0.25);
+    assert!((approx - distributed).abs() < 0.5 * (lumped - distributed), "{approx}");
+}
+
+#[test]
+fn lumped_steady_state_is_sgn_g_plus_sigma2_vr_in_the_time_domain() {
+    // a very heavy wheel with no controller: v and ω stay put, z relaxes to its steady state
+    let mut s = Setup::default();
+    s.wheel.m = 1e6;
+    s.wheel.j = 1e4;
+    s.controller.law = Law::Off;
+    s.controller.torque = 0.0;
+    s.scenario.friction = Friction::Lumped;
+    s.scenario.v0 = 20.0;
+    s.scenario.s0 = 0.1;
+    s.scenario.t_end = 0.5;
+    s.scenario.integrator = Integrator::Adaptive;
+    s.scenario.rtol = 1e-9;
+    let r = run(&s).expect("run");
+    let n = r.series.len() - 1;
+    let (v, w) = (r.series.v[n], r.series.omega[n]);
+    let expected = lugre::steady_mu(&s.lugre, 0.25 * w - v);
+    assert!((r.series.mu[n] - expected).abs() < 1e-6, "{} vs {expected}", r.series.mu[n]);
+}
+
+#[test]
+fn n_cells_reach_their_discrete_steady_state_in_the_time_domain() {
+    for damping in Damping::ALL {
+        let mut s = Setup::default();
+        s.lugre.damping = damping;
+        s.lugre.cells = 40;
+        s.wheel.m = 1e6;
+        s.wheel.j = 1e4;
+        s.controller.law = Law::Off;
+        s.controller.torque = 0.0;
+        s.scenario.friction = Friction::Cells;
+        s.scenario.mode = Mode::Braking;
+        s.scenario.v0 = 20.0;
+        s.scenario.s0 = 0.2;
+        s.scenario.t_end = 0.5;
+        s.scenario.dt = 1e-4;
+        let r = run(&s).expect("run");
+        let n = r.series.len() - 1;
+        let (v, w) = (r.series.v[n], r.series.omega[n]);
+        let expected = cells_steady_mu(&s.lugre, 0.25 * w - v, w, 0.25, 40);
+        assert!((r.series.mu[n] - expected).abs() < 1e-6, "{damping:?}: {} vs {expected}", r.series.mu[n]);
+        // and the profile's last snapshot is the discrete steady state, cell by cell
+        let (_, profile) = r.series.profiles.nearest(0.5).expect("profiles");
+        let mut z = vec![0.0; 40];
+        let k = DynamicModel::Cells.rates(&s.lugre, 0.25 * w - v, w, 0.25);
+        DynamicModel::Cells.steady_state(&s.lugre, &k, &mut z);
+        for (a, b) in profile.iter().zip(&z) {
+            assert!((a - b).abs() < 1e-9, "{a} vs {b}");
+        }
+    }
+}
+
+#[test]
+fn bristle_deflection_stays_within_theta_mu_s_over_sigma0() {
+    let mut cases = Vec::new();
+    for preset in ["fig5", "deur2001"] {
+        let mut s = presets::find(preset).expect("preset").setup();
+        s.scenario.friction = Friction::Lumped;
+        cases.push(s);
+        let mut b = s;
+        b.scenario.mode = Mode::Braking;
+        b.scenario.v0 = 25.0;
+        cases.push(b);
+        let mut sgn = s;
+        sgn.controller.law = Law::Sgn;
+        cases.push(sgn);
+        let mut open = s;
+        open.controller.law = Law::Off;
+        open.controller.torque = 5000.0;
+        open.scenario.t_end = 1.0;
+        cases.push(open);
+        let mut lock = s;
+        lock.controller.law = Law::Off;
+        lock.controller.torque = -3000.0;
+        lock.scenario.mode = Mode::Braking;
+        lock.lugre.theta = 0.4;
+        cases.push(lock);
+    }
+    for s in cases {
+        let bound = s.lugre.theta * s.lugre.mu_s / s.lugre.sigma0;
+        let r = run(&s).expect("run");
+        let worst = r.series.z.iter().fold(0.0f64, |m, z| m.max(z.abs()));
+        assert!(worst <= bound * (1.0 + 1e-9), "|z| = {worst} > {bound} for {:?}", s.controller);
+        assert!(worst > 0.3 * bound, "the case did not load the bristles: {worst} of {bound}");
+    }
+}
+
+#[test]
+fn magic_formula_presets_peak_where_published_and_never_exceed_d() {
+    let expected = [("dry", 0.180), ("wet", 0.088), ("snow", 0.312), ("ice", 0.389)];
+    for ((name, _, p), (ename, s_star)) in surfaces().into_iter().zip(expected) {
+        assert_eq!(name, ename);
+        let tire = Tire { pacejka: p, ..Tire::default() };
+        let c = Curve { model: StaticMap::Pacejka, mode: Mode::Driving, speed: 20.0, r: 0.25 };
+        let (s, mu) = c.peak(&tire);
+        assert!((s - s_star).abs() < 6e-4, "{name}: peak at {s}, not {s_star}");
+        assert!((mu - p.d).abs() < 1e-9, "{name}: peak μ = {mu}, not D = {}", p.d);
+        for i in 0..=10_000 {
+            let x = f64::from(i) / 10_000.0;
+            assert!(pacejka::mu(&p, x) <= p.d + 1e-15, "{name}: μ({x}) > D");
+        }
+    }
+    let _ = Pacejka::DRY;
+}
+
+#[test]
+fn stribeck_bounds_the_g_function() {
+    let p = LuGre { theta: 0.7, ..LuGre::default() };
+    for i in -100..=100 {
+        let v_r = f64::from(i) * 0.5;
+        let g = stribeck::g(&p, v_r);
+        assert!(g >= p.theta * p.mu_c - 1e-15 && g <= p.theta * p.mu_s + 1e-15);
+    }
+}

@@ -1,0 +1,209 @@
+// Browser end-to-end test of the web build, in Debian's chromium driven by playwright-core.
+//
+//   node e2e.mjs [DIST_DIR]      (the test command runs it after building dist/)
+//
+// For WebGL2 and for WebGPU: load the page from 127.0.0.1, wait for the first frame, check the
+// console is clean, the canvas is not blank and the backend is the one asked for, drag a real
+// slider and check the picture changed. Screenshots go to web/test-results/ (git-ignored); a
+// summary of the measurements to web/test-results/summary.json.
+import { chromium } from 'playwright-core';
+import http from 'node:http';
+import fs from 'node:fs';
+import path from 'node:path';
+import os from 'node:os';
+import { fileURLToPath } from 'node:url';
+
+const HERE = path.dirname(fileURLToPath(import.meta.url));
+const DIST = path.resolve(process.argv[2] ?? path.join(HERE, '..', 'dist'));
+const OUT = path.join(HERE, 'test-results');
+const CHROMIUM = process.env.CHROMIUM ?? '/usr/bin/chromium';
+const BASE_FLAGS = ['--no-sandbox', '--disable-background-networking', '--disable-component-update',
+  '--disable-sync', '--no-first-run', '--disable-dev-shm-usage'];
+const WEBGPU_FLAGS = ['--enable-unsafe-webgpu', '--enable-unsafe-swiftshader', '--enable-features=Vulkan',
+  '--use-vulkan=swiftshader', '--use-angle=swiftshader'];
+const BACKENDS = [
+  { name: 'webgl2', flags: ['--disable-features=WebGPU'], expect: 'Gl' },
+  { name: 'webgpu', flags: WEBGPU_FLAGS, expect: 'BrowserWebGpu' },
+];
+const MIME = { '.html': 'text/html', '.js': 'text/javascript', '.wasm': 'application/wasm',
+  '.json': 'application/json', '.png': 'image/png', '.ico': 'image/x-icon', '.css': 'text/css' };
+
+let failures = 0;
+const summary = {};
+function check(ok, what) {
+  console.log(`${ok ? 'ok  ' : 'FAIL'} ${what}`);
+  if (!ok) failures++;
+}
+
+/** A static server for DIST on 127.0.0.1, on a free port. */
+function serve() {
+  const server = http.createServer((req, res) => {
+    const url = new URL(req.url, 'http://127.0.0.1');
+    let file = path.normalize(path.join(DIST, decodeURIComponent(url.pathname)));
+    if (!file.startsWith(DIST)) { res.writeHead(403).end(); return; }
+    if (fs.existsSync(file) && fs.statSync(file).isDirectory()) file = path.join(file, 'index.html');
+    fs.readFile(file, (err, data) => {
+      if (err) { res.writeHead(404).end('not found'); return; }
+      res.writeHead(200, { 'Content-Type': MIME[path.extname(file)] ?? 'application/octet-stream',
+        'Cache-Control': 'no-cache' });
+      res.end(data);
+    });
+  });
+  return new Promise((resolve) => server.listen(0, '127.0.0.1', () => resolve(server)));
+}
+
+/** Pixel statistics of a PNG screenshot, computed in a blank page of the same browser. */
+async function pixelStats(context, png, previous) {
+  const page = await context.newPage();
+  const result = await page.evaluate(async ([a, b]) => {
+    const load = async (b64) => {
+      const img = new Image();
+      img.src = 'data:image/png;base64,' + b64;
+      await img.decode();
+      const c = new OffscreenCanvas(img.width, img.height);
+      const g = c.getContext('2d');
+      g.drawImage(img, 0, 0);
+      return g.getImageData(0, 0, img.width, img.height).data;
+    };
+    const px = await load(a);
+    let sum = 0, sum2 = 0;
+    const colors = new Set();
+    for (let i = 0; i < px.length; i += 4) {
+      const y = 0.299 * px[i] + 0.587 * px[i + 1] + 0.114 * px[i + 2];
+      sum += y; sum2 += y * y;
+      if (colors.size < 5000) colors.add((px[i] << 16) | (px[i + 1] << 8) | px[i + 2]);
+    }
+    const n = px.length / 4;
+    const mean = sum / n;
+    const out = { mean, std: Math.sqrt(Math.max(0, sum2 / n - mean * mean)), colors: colors.size };
+    if (b) {
+      const q = await load(b);
+      let changed = 0;
+      for (let i = 0; i < Math.min(px.length, q.length); i += 4) {
+        if (Math.abs(px[i] - q[i]) + Math.abs(px[i + 1] - q[i + 1]) + Math.abs(px[i + 2] - q[i + 2]) > 24) changed++;
+      }
+      out.changed = changed / n;
+    }
+    return out;
+  }, [png.toString('base64'), previous ? previous.toString('base64') : null]);
+  await page.close();
+  return result;
+}
+
+async function stats(page) {
+  return page.evaluate(() => window.tirelabStats ?? null);
+}
+
+/** Wait until the app stops repainting (it paints only on input or while animating). */
+async function settle(page, quietMs = 400, timeoutMs = 20000) {
+  const t0 = Date.now();
+  let last = (await stats(page))?.frames ?? 0;
+  let since = Date.now();
+  while (Date.now() - t0 < timeoutMs) {
+    await page.waitForTimeout(50);
+    const now = (await stats(page))?.frames ?? 0;
+    if (now !== last) { last = now; since = Date.now(); }
+    else if (Date.now() - since >= quietMs) return;
+  }
+  throw new Error(`the app kept repainting for ${timeoutMs} ms`);
+}
+
+/** Drag from one point to another with intermediate moves, like a hand. */
+async function drag(page, from, to, steps = 12) {
+  await page.mouse.move(from[0], from[1]);
+  await page.mouse.down();
+  for (let i = 1; i <= steps; i++) {
+    await page.mouse.move(from[0] + (to[0] - from[0]) * i / steps, from[1] + (to[1] - from[1]) * i / steps);
+    await page.waitForTimeout(16);
+  }
+  await page.mouse.up();
+}
+
+async function runBackend(backend, url, serverOrigin) {
+  console.log(`\n# ${backend.name}`);
+  const userDataDir = fs.mkdtempSync(path.join(os.tmpdir(), 'tirelab-e2e-'));
+  const context = await chromium.launchPersistentContext(userDataDir, {
+    executablePath: CHROMIUM,
+    headless: true,
+    args: [...BASE_FLAGS, ...backend.flags],
+    viewport: { width: 1280, height: 720 },
+  });
+  const page = context.pages()[0] ?? await context.newPage();
+  const errors = [];
+  const foreign = [];
+  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+  page.on('pageerror', (e) => errors.push(String(e)));
+  context.on('request', (r) => {
+    const u = r.url();
+    if (!u.startsWith(serverOrigin) && !u.startsWith('data:') && !u.startsWith('blob:')) foreign.push(u);
+  });
+  const t0 = Date.now();
+  await page.goto(url);
+  await page.waitForFunction(() => (window.tirelabStats?.frames ?? 0) > 0, null, { timeout: 90000, polling: 'raf' });
+  const firstFrameMs = Date.now() - t0;
+  const s0 = await stats(page);
+  check(true, `first frame after ${firstFrameMs} ms`);
+  check(s0.backend === backend.expect, `renderer backend is ${s0.backend} (expected ${backend.expect})`);
+  const loadingGone = await page.evaluate(() => document.getElementById('loading') === null);
+  check(loadingGone, 'the loading text is gone');
+  await settle(page);
+  const shot1 = await page.screenshot();
+  fs.writeFileSync(path.join(OUT, `${backend.name}-maps-1280x720.png`), shot1);
+  const p1 = await pixelStats(context, shot1);
+  check(p1.std > 20 && p1.colors > 100, `canvas is not blank (luma σ = ${p1.std.toFixed(1)}, ${p1.colors} colours)`);
+
+  const slider = s0.widgets?.['slider:B'];
+  check(Array.isArray(slider), 'the B slider is on screen');
+  if (Array.isArray(slider)) {
+    const [x, y, w, h] = slider;
+    const frames0 = (await stats(page)).frames;
+    await drag(page, [x + 12, y + h / 2], [x + 70, y + h / 2]);
+    await settle(page);
+    const s1 = await stats(page);
+    const shot2 = await page.screenshot();
+    fs.writeFileSync(path.join(OUT, `${backend.name}-maps-after-drag.png`), shot2);
+    const p2 = await pixelStats(context, shot2, shot1);
+    check(p2.changed > 0.003, `dragging B changed ${(100 * p2.changed).toFixed(2)} % of the pixels`);
+    summary[backend.name] = { firstFrameMs, frameMsWhileDragging: s1.frameMs, framesDuringDrag: s1.frames - frames0 };
+  }
+  // idle: no repaints without input
+  const idle0 = (await stats(page)).frames;
+  await page.waitForTimeout(2000);
+  const idleFps = ((await stats(page)).frames - idle0) / 2;
+  check(idleFps <= 1, `idle frame rate ${idleFps} fps`);
+  summary[backend.name] = { ...summary[backend.name], idleFps };
+
+  check(errors.length === 0, `no console errors${errors.length ? ': ' + errors.join(' | ') : ''}`);
+  check(foreign.length === 0, `no request beyond the page's own files${foreign.length ? ': ' + foreign.join(', ') : ''}`);
+  await context.close();
+  fs.rmSync(userDataDir, { recursive: true, force: true });
+}
+
+async function main() {
+  if (!fs.existsSync(path.join(DIST, 'tirelab_bg.wasm'))) {
+    console.error(`no web build in ${DIST}: run scripts/web.sh build first`);
+    process.exit(2);
+  }
+  fs.mkdirSync(OUT, { recursive: true });
+  const server = await serve();
+  const origin = `http://127.0.0.1:${server.address().port}`;
+  try {
+    for (const b of BACKENDS) {
+      try {
+        await runBackend(b, `${origin}/index.html`, origin);
+      } catch (e) {
+        check(false, `${b.name}: ${e.message}`);
+      }
+    }
+  } finally {
+    server.close();
+  }
+  const wasm = fs.statSync(path.join(DIST, 'tirelab_bg.wasm')).size;
+  summary.wasmBytes = wasm;
+  fs.writeFileSync(path.join(OUT, 'summary.json'), JSON.stringify(summary, null, 2));
+  console.log('\n' + JSON.stringify(summary));
+  console.log(failures ? `\n${failures} check(s) failed` : '\nall browser checks passed');
+  process.exit(failures ? 1 : 0);
+}
+
+main();
