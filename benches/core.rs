@@ -1,5 +1,7 @@
 //! Criterion benches of the core: μ–s maps per model, closed-loop runs per friction model.
 
+#![allow(clippy::float_cmp, reason = "exact values are asserted on purpose")]
+
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
 use tirelab::model::map::even_grid;
@@ -12,7 +14,12 @@ fn maps(c: &mut Criterion) {
     let mut out = vec![0.0; slips.len()];
     let mut group = c.benchmark_group("map_1000_points");
     for model in StaticMap::ALL {
-        let curve = Curve { model, mode: Mode::Braking, speed: 20.0, r: 0.25 };
+        let curve = Curve {
+            model,
+            mode: Mode::Braking,
+            speed: 20.0,
+            r: 0.25,
+        };
         group.bench_function(model.name(), |b| {
             b.iter(|| {
                 curve.eval_into(black_box(&tire), black_box(&slips), &mut out);
@@ -23,7 +30,12 @@ fn maps(c: &mut Criterion) {
     group.finish();
     // the app's θ family of Fig. 3: four curves of 1000 points
     c.bench_function("theta_family_4x1000_distributed", |b| {
-        let curve = Curve { model: StaticMap::Distributed, mode: Mode::Braking, speed: 20.0, r: 0.25 };
+        let curve = Curve {
+            model: StaticMap::Distributed,
+            mode: Mode::Braking,
+            speed: 20.0,
+            r: 0.25,
+        };
         b.iter(|| {
             let mut acc = 0.0;
             for theta in [1.0, 0.8, 0.6, 0.4] {
@@ -59,14 +71,18 @@ fn runs(c: &mut Criterion) {
         v
     };
     for (name, s) in &cases {
-        group.bench_function(name.as_str(), |b| b.iter(|| black_box(run(black_box(s)).expect("run").steps)));
+        group.bench_function(name.as_str(), |b| {
+            b.iter(|| black_box(run(black_box(s)).expect("run").steps));
+        });
     }
     group.finish();
     let mut group = c.benchmark_group("closed_loop_0.3s_adaptive_rtol1e-6");
     for (name, s) in &cases {
         let mut s = *s;
         s.scenario.integrator = Integrator::Adaptive;
-        group.bench_function(name.as_str(), |b| b.iter(|| black_box(run(black_box(&s)).expect("run").steps)));
+        group.bench_function(name.as_str(), |b| {
+            b.iter(|| black_box(run(black_box(&s)).expect("run").steps));
+        });
     }
     group.finish();
 }

@@ -32,6 +32,15 @@ ensure_wasm_bindgen() {
   fi
 }
 
+# wasm-opt (binaryen) from crates.io: Debian's binaryen 108 writes modules browsers reject.
+WASM_OPT_VERSION=0.116.1
+ensure_wasm_opt() {
+  if ! "$TOOLS/bin/wasm-opt" --version 2>/dev/null | grep -q "version 116"; then
+    say "installing wasm-opt $WASM_OPT_VERSION into .tools (once, ~7 min)"
+    cargo install wasm-opt --version "=$WASM_OPT_VERSION" --root "$TOOLS" --quiet
+  fi
+}
+
 # Debian packages, installed only when a command or file is missing.
 apt_install() {
   local missing=()
@@ -46,7 +55,7 @@ apt_install() {
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 }
 
-# The node packages of web/ (playwright-core, binaryen's wasm-opt), from the lock file.
+# The node packages of web/ (playwright-core), from the lock file.
 ensure_node_packages() {
   command -v npm >/dev/null || apt_install nodejs npm
   if [ ! -d "$ROOT/web/node_modules" ] || [ "$ROOT/web/package-lock.json" -nt "$ROOT/web/node_modules/.package-lock.json" ]; then

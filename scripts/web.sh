@@ -5,7 +5,7 @@
 #   scripts/web.sh build                build only
 #
 # On a fresh machine it first installs what it needs: the wasm32 target, a wasm-bindgen-cli that
-# matches Cargo.lock exactly (into .tools/), and the node packages of web/ (wasm-opt).
+# matches Cargo.lock exactly and wasm-opt (both into .tools/).
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
 
@@ -25,7 +25,7 @@ done
 
 ensure_wasm_target
 ensure_wasm_bindgen
-ensure_node_packages
+ensure_wasm_opt
 
 cd "$ROOT"
 say "building the wasm (profile web)"
@@ -35,7 +35,7 @@ rm -rf "$out.tmp" && mkdir -p "$out.tmp"
 wasm-bindgen --target web --no-typescript --out-dir "$out.tmp" \
   "$ROOT/target/wasm32-unknown-unknown/web/tirelab.wasm"
 say "optimising with wasm-opt"
-"$ROOT/web/node_modules/.bin/wasm-opt" -Oz --enable-bulk-memory --enable-nontrapping-float-to-int \
+wasm-opt -Oz --enable-bulk-memory --enable-nontrapping-float-to-int \
   --enable-sign-ext --enable-reference-types --enable-multivalue --enable-mutable-globals \
   "$out.tmp/tirelab_bg.wasm" -o "$out.tmp/tirelab_bg.opt.wasm"
 mv "$out.tmp/tirelab_bg.opt.wasm" "$out.tmp/tirelab_bg.wasm"

@@ -14,6 +14,8 @@
 //!
 //! `model` and `sim` build without any GUI dependency (`--no-default-features`).
 
+#![cfg_attr(test, allow(clippy::float_cmp))]
+
 pub mod model;
 pub mod sim;
 

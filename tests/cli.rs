@@ -1,10 +1,14 @@
 //! The command line, run as users run it.
 #![cfg(feature = "cli")]
+#![allow(clippy::float_cmp, reason = "exact values are asserted on purpose")]
 
 use std::process::{Command, Output};
 
 fn tirelab(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_tirelab")).args(args).output().expect("run tirelab")
+    Command::new(env!("CARGO_BIN_EXE_tirelab"))
+        .args(args)
+        .output()
+        .expect("run tirelab")
 }
 
 fn stdout(o: &Output) -> String {
@@ -17,23 +21,43 @@ fn stderr(o: &Output) -> String {
 
 fn csv_rows(text: &str) -> (Vec<String>, Vec<Vec<f64>>) {
     let mut lines = text.lines();
-    let header = lines.next().expect("header").split(',').map(str::to_owned).collect();
-    let rows = lines.map(|l| l.split(',').map(|x| x.parse().expect("number")).collect()).collect();
+    let header = lines
+        .next()
+        .expect("header")
+        .split(',')
+        .map(str::to_owned)
+        .collect();
+    let rows = lines
+        .map(|l| l.split(',').map(|x| x.parse().expect("number")).collect())
+        .collect();
     (header, rows)
 }
 
 #[test]
 fn map_prints_s_and_mu_on_an_even_grid_or_given_slips() {
-    let o = tirelab(&["map", "--model", "pacejka", "--mode", "braking", "--v", "20", "--points", "11"]);
+    let o = tirelab(&[
+        "map", "--model", "pacejka", "--mode", "braking", "--v", "20", "--points", "11",
+    ]);
     assert!(o.status.success(), "{}", stderr(&o));
     let (header, rows) = csv_rows(&stdout(&o));
     assert_eq!(&header[..2], ["s", "mu"]);
     assert_eq!(rows.len(), 11);
     assert_eq!(rows[10][0], 1.0);
     assert!(rows[2][1] < 0.0, "braking μ is negative like v_r");
-    let o = tirelab(&["map", "--model", "distributed", "--mode", "driving", "--s", "0,0.05,0.15"]);
+    let o = tirelab(&[
+        "map",
+        "--model",
+        "distributed",
+        "--mode",
+        "driving",
+        "--s",
+        "0,0.05,0.15",
+    ]);
     let (_, rows) = csv_rows(&stdout(&o));
-    assert_eq!(rows.iter().map(|r| r[0]).collect::<Vec<_>>(), vec![0.0, 0.05, 0.15]);
+    assert_eq!(
+        rows.iter().map(|r| r[0]).collect::<Vec<_>>(),
+        vec![0.0, 0.05, 0.15]
+    );
     assert!(rows[2][1] > rows[1][1] && rows[1][1] > 0.0);
     // the same numbers as the library
     let c = tirelab::model::Curve {
@@ -42,8 +66,18 @@ fn map_prints_s_and_mu_on_an_even_grid_or_given_slips() {
         speed: 20.0,
         r: 0.25,
     };
-    assert_eq!(rows[2][1].to_bits(), c.mu(&tirelab::model::Tire::default(), 0.15).to_bits());
-    for model in ["pacejka", "burckhardt", "lumped", "kappa", "distributed", "cells"] {
+    assert_eq!(
+        rows[2][1].to_bits(),
+        c.mu(&tirelab::model::Tire::default(), 0.15).to_bits()
+    );
+    for model in [
+        "pacejka",
+        "burckhardt",
+        "lumped",
+        "kappa",
+        "distributed",
+        "cells",
+    ] {
         let o = tirelab(&["map", "--model", model, "--format", "json", "--points", "5"]);
         assert!(o.status.success(), "{model}: {}", stderr(&o));
         let j: serde_json::Value = serde_json::from_str(&stdout(&o)).expect("JSON");
@@ -63,14 +97,40 @@ fn sim_prints_the_time_series_columns() {
     assert_eq!(rows.len(), 101);
     assert_eq!(rows[0][0], 0.0);
     assert!((rows[100][0] - 0.01).abs() < 1e-15);
-    let o = tirelab(&["sim", "--friction", "cells", "--cells", "20", "--t-end", "0.01", "--format", "json"]);
+    let o = tirelab(&[
+        "sim",
+        "--friction",
+        "cells",
+        "--cells",
+        "20",
+        "--t-end",
+        "0.01",
+        "--format",
+        "json",
+    ]);
     let j: serde_json::Value = serde_json::from_str(&stdout(&o)).expect("JSON");
     assert_eq!(j["meta"]["steps"], 100);
     assert_eq!(j["meta"]["setup"]["lugre"]["cells"], 20);
-    let o = tirelab(&["sim", "--friction", "static", "--static-map", "pacejka", "--controller", "sgn", "--summary"]);
+    let o = tirelab(&[
+        "sim",
+        "--friction",
+        "static",
+        "--static-map",
+        "pacejka",
+        "--controller",
+        "sgn",
+        "--summary",
+    ]);
     assert!(o.status.success(), "{}", stderr(&o));
     assert!(stdout(&o).contains("peak |F|"));
-    let o = tirelab(&["sim", "--integrator", "adaptive", "--rtol", "1e-7", "--summary"]);
+    let o = tirelab(&[
+        "sim",
+        "--integrator",
+        "adaptive",
+        "--rtol",
+        "1e-7",
+        "--summary",
+    ]);
     assert!(stdout(&o).contains("rejected"), "{}", stdout(&o));
 }
 
@@ -109,6 +169,27 @@ fn presets_and_params_round_trip() {
 }
 
 #[test]
+fn no_arguments_without_a_display_fail_with_one_sentence() {
+    let o = Command::new(env!("CARGO_BIN_EXE_tirelab"))
+        .env_remove("DISPLAY")
+        .env_remove("WAYLAND_DISPLAY")
+        .env_remove("WAYLAND_SOCKET")
+        .output()
+        .expect("run tirelab");
+    let err = stderr(&o);
+    assert_eq!(err.lines().count(), 1, "{err}");
+    if cfg!(feature = "app") {
+        assert_eq!(o.status.code(), Some(1), "{err}");
+        assert!(
+            err.contains("cannot open the window") && err.contains("tirelab --help"),
+            "{err}"
+        );
+    } else {
+        assert_eq!(o.status.code(), Some(2), "{err}");
+    }
+}
+
+#[test]
 fn bad_input_exits_2_with_one_sentence_and_nothing_on_stdout() {
     let dir = std::env::temp_dir().join(format!("tirelab-bad-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("temp dir");
@@ -118,24 +199,45 @@ fn bad_input_exits_2_with_one_sentence_and_nothing_on_stdout() {
     std::fs::write(&typo, "{\"lugre\": {\"sigma_0\": 40}}").expect("write");
     let cases: Vec<(Vec<&str>, &str)> = vec![
         (vec!["sim", "--bogus"], "unexpected argument '--bogus'"),
-        (vec!["sim", "--sigma0", "NaN"], "sigma0 must be a finite number"),
+        (
+            vec!["sim", "--sigma0", "NaN"],
+            "sigma0 must be a finite number",
+        ),
         (vec!["sim", "--m", "-500"], "m must be > 0"),
         (vec!["sim", "--sigma0", "0"], "sigma0 must be > 0"),
         (vec!["sim", "--mu-c", "0.95"], "mu_c must be ≤ mu_s"),
-        (vec!["sim", "--friction", "cells", "--cells", "0"], "cells must lie in [1, 100000]"),
+        (
+            vec!["sim", "--friction", "cells", "--cells", "0"],
+            "cells must lie in [1, 100000]",
+        ),
         (vec!["sim", "--dt", "abc"], "invalid value 'abc'"),
-        (vec!["sim", "--params", malformed.to_str().expect("path")], "not a valid tirelab setup"),
-        (vec!["sim", "--params", typo.to_str().expect("path")], "unknown parameter lugre.sigma_0"),
-        (vec!["sim", "--params", "/nonexistent/x.json"], "cannot read"),
+        (
+            vec!["sim", "--params", malformed.to_str().expect("path")],
+            "not a valid tirelab setup",
+        ),
+        (
+            vec!["sim", "--params", typo.to_str().expect("path")],
+            "unknown parameter lugre.sigma_0",
+        ),
+        (
+            vec!["sim", "--params", "/nonexistent/x.json"],
+            "cannot read",
+        ),
         (vec!["sim", "--preset", "fig9"], "unknown preset 'fig9'"),
-        (vec!["map", "--s", "0.1,abc"], "--s takes comma-separated numbers"),
+        (
+            vec!["map", "--s", "0.1,abc"],
+            "--s takes comma-separated numbers",
+        ),
         (vec!["map", "--s", "0.1,1.5"], "s must be ≤ 1"),
         (vec!["map", "--points", "1"], "points must lie in"),
         (vec!["map", "--v", "-3"], "v must be ≥ 0"),
         (vec!["sim", "--kappa", "big"], "--kappa takes a number"),
-        (vec!["sim", "--t-end", "0.3", "--dt", "1e-9"], "max_steps"),
+        (vec!["sim", "--t-end", "10", "--dt", "1e-7"], "max_steps"),
+        (
+            vec!["sim", "--dt", "1e-9"],
+            "dt must be ≥ 1e-8 (got 1e-9 s)",
+        ),
         (vec!["sim", "--sd", "1"], "s_d must be < 1"),
-        (vec![], "a subcommand is needed"),
     ];
     for (args, expected) in cases {
         let o = tirelab(&args);
@@ -143,7 +245,10 @@ fn bad_input_exits_2_with_one_sentence_and_nothing_on_stdout() {
         assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
         assert!(o.stdout.is_empty(), "{args:?} wrote to stdout");
         assert_eq!(err.lines().count(), 1, "{args:?}: not one line: {err}");
-        assert!(err.starts_with("tirelab: ") && err.contains(expected), "{args:?}: {err}");
+        assert!(
+            err.starts_with("tirelab: ") && err.contains(expected),
+            "{args:?}: {err}"
+        );
     }
     std::fs::remove_dir_all(&dir).ok();
 }

@@ -1,11 +1,15 @@
 //! MODEL.md's invariants, with real tolerances.
 
+#![allow(clippy::float_cmp, reason = "exact values are asserted on purpose")]
+
 use tirelab::model::distributed::{cells_steady_mu, steady_mu};
 use tirelab::model::lugre::{kappa_ss, kappa_steady_mu, relaxation_ratio};
 use tirelab::model::map::Curve;
 use tirelab::model::presets::surfaces;
 use tirelab::model::slip::operating_point;
-use tirelab::model::{Damping, DynamicModel, Kappa, LuGre, Mode, Pacejka, StaticMap, Tire, lugre, pacejka, stribeck};
+use tirelab::model::{
+    Damping, DynamicModel, Kappa, LuGre, Mode, Pacejka, StaticMap, Tire, lugre, pacejka, stribeck,
+};
 use tirelab::sim::{Friction, Integrator, Law, Setup, presets, run};
 
 /// Operating points `(v_r, ω)` covering driving and braking, small and large slip, r = 0.25 m.
@@ -25,7 +29,12 @@ fn operating_points() -> Vec<(f64, f64)> {
 #[test]
 fn n_cell_steady_state_converges_to_the_closed_form_at_first_order() {
     for damping in Damping::ALL {
-        let p = LuGre { damping, sigma0: 200.0, sigma1: 0.25, ..LuGre::default() };
+        let p = LuGre {
+            damping,
+            sigma0: 200.0,
+            sigma1: 0.25,
+            ..LuGre::default()
+        };
         for (v_r, omega) in operating_points() {
             let exact = steady_mu(&p, v_r, omega, 0.25);
             let errors: Vec<f64> = [100, 200, 400, 800]
@@ -33,11 +42,17 @@ fn n_cell_steady_state_converges_to_the_closed_form_at_first_order() {
                 .map(|&n| (cells_steady_mu(&p, v_r, omega, 0.25, n) - exact).abs())
                 .collect();
             let scale = exact.abs().max(1e-3);
-            assert!(errors[3] < 2e-2 * scale, "{damping:?} v_r={v_r} ω={omega}: {errors:?}");
+            assert!(
+                errors[3] < 2e-2 * scale,
+                "{damping:?} v_r={v_r} ω={omega}: {errors:?}"
+            );
             if errors[0] > 1e-9 * scale {
                 for w in errors.windows(2) {
                     let order = (w[0] / w[1]).log2();
-                    assert!((0.85..1.15).contains(&order), "{damping:?} v_r={v_r} ω={omega}: order {order}, {errors:?}");
+                    assert!(
+                        (0.85..1.15).contains(&order),
+                        "{damping:?} v_r={v_r} ω={omega}: order {order}, {errors:?}"
+                    );
                 }
             }
         }
@@ -47,11 +62,18 @@ fn n_cell_steady_state_converges_to_the_closed_form_at_first_order() {
 #[test]
 fn kappa_ss_reproduces_the_closed_form_to_rounding() {
     for sigma0 in [40.0, 200.0, 1000.0] {
-        let p = LuGre { sigma0, kappa: Kappa::SteadyState, ..LuGre::default() };
+        let p = LuGre {
+            sigma0,
+            kappa: Kappa::SteadyState,
+            ..LuGre::default()
+        };
         for (v_r, omega) in operating_points() {
             let a = kappa_steady_mu(&p, v_r, omega, 0.25);
             let b = steady_mu(&p, v_r, omega, 0.25);
-            assert!((a - b).abs() <= 1e-13 * b.abs().max(1e-12), "σ0={sigma0} v_r={v_r} ω={omega}: {a} vs {b}");
+            assert!(
+                (a - b).abs() <= 1e-13 * b.abs().max(1e-12),
+                "σ0={sigma0} v_r={v_r} ω={omega}: {a} vs {b}"
+            );
         }
         // κL = 2 at small slip, 1 at full sliding
         let small = kappa_ss(&p, 1e-9, 80.0, 0.25) * p.patch_length;
@@ -70,17 +92,22 @@ fn lumped_model_sits_far_above_the_distributed_one_at_small_slip_and_kappa_close
     let kappa = kappa_steady_mu(&p, v_r, omega, 0.25);
     assert!(lumped > 3.0 * distributed, "{lumped} vs {distributed}");
     assert!((kappa - distributed).abs() < 1e-12);
-    let constant = LuGre { kappa: Kappa::Constant(1.4 / p.patch_length), ..p };
+    let constant = LuGre {
+        kappa: Kappa::Constant(1.4 / p.patch_length),
+        ..p
+    };
     let approx = kappa_steady_mu(&constant, v_r, omega, 0.25);
-    assert!((approx - distributed).abs() < 0.5 * (lumped - distributed), "{approx}");
+    assert!(
+        (approx - distributed).abs() < 0.5 * (lumped - distributed),
+        "{approx}"
+    );
 }
 
 #[test]
 fn lumped_steady_state_is_sgn_g_plus_sigma2_vr_in_the_time_domain() {
-    // a very heavy wheel with no controller: v and ω stay put, z relaxes to its steady state
+    // on the test rig v and ω stay put and z relaxes to its steady state
     let mut s = Setup::default();
-    s.wheel.m = 1e6;
-    s.wheel.j = 1e4;
+    s.scenario.rig = true;
     s.controller.law = Law::Off;
     s.controller.torque = 0.0;
     s.scenario.friction = Friction::Lumped;
@@ -92,8 +119,26 @@ fn lumped_steady_state_is_sgn_g_plus_sigma2_vr_in_the_time_domain() {
     let r = run(&s).expect("run");
     let n = r.series.len() - 1;
     let (v, w) = (r.series.v[n], r.series.omega[n]);
+    assert_eq!((v, w), (r.series.v[0], r.series.omega[0]));
     let expected = lugre::steady_mu(&s.lugre, 0.25 * w - v);
-    assert!((r.series.mu[n] - expected).abs() < 1e-6, "{} vs {expected}", r.series.mu[n]);
+    assert!(
+        (r.series.mu[n] - expected).abs() < 1e-9,
+        "{} vs {expected}",
+        r.series.mu[n]
+    );
+    // and the transient is the exact exponential relaxation of (4) at frozen v_r
+    let v_r = 0.25 * w - v;
+    let a = lugre::relaxation_rate(&s.lugre, v_r);
+    let z_ss = v_r / a;
+    for i in (0..=n).step_by(n / 50) {
+        let z = z_ss * -(-a * r.series.t[i]).exp_m1();
+        assert!(
+            (r.series.z[i] - z).abs() < 1e-7 * z_ss.abs(),
+            "t = {}: {} vs {z}",
+            r.series.t[i],
+            r.series.z[i]
+        );
+    }
 }
 
 #[test]
@@ -102,8 +147,7 @@ fn n_cells_reach_their_discrete_steady_state_in_the_time_domain() {
         let mut s = Setup::default();
         s.lugre.damping = damping;
         s.lugre.cells = 40;
-        s.wheel.m = 1e6;
-        s.wheel.j = 1e4;
+        s.scenario.rig = true;
         s.controller.law = Law::Off;
         s.controller.torque = 0.0;
         s.scenario.friction = Friction::Cells;
@@ -116,7 +160,11 @@ fn n_cells_reach_their_discrete_steady_state_in_the_time_domain() {
         let n = r.series.len() - 1;
         let (v, w) = (r.series.v[n], r.series.omega[n]);
         let expected = cells_steady_mu(&s.lugre, 0.25 * w - v, w, 0.25, 40);
-        assert!((r.series.mu[n] - expected).abs() < 1e-6, "{damping:?}: {} vs {expected}", r.series.mu[n]);
+        assert!(
+            (r.series.mu[n] - expected).abs() < 1e-9,
+            "{damping:?}: {} vs {expected}",
+            r.series.mu[n]
+        );
         // and the profile's last snapshot is the discrete steady state, cell by cell
         let (_, profile) = r.series.profiles.nearest(0.5).expect("profiles");
         let mut z = vec![0.0; 40];
@@ -158,21 +206,48 @@ fn bristle_deflection_stays_within_theta_mu_s_over_sigma0() {
         let bound = s.lugre.theta * s.lugre.mu_s / s.lugre.sigma0;
         let r = run(&s).expect("run");
         let worst = r.series.z.iter().fold(0.0f64, |m, z| m.max(z.abs()));
-        assert!(worst <= bound * (1.0 + 1e-9), "|z| = {worst} > {bound} for {:?}", s.controller);
-        assert!(worst > 0.3 * bound, "the case did not load the bristles: {worst} of {bound}");
+        assert!(
+            worst <= bound * (1.0 + 1e-9),
+            "|z| = {worst} > {bound} for {:?}",
+            s.controller
+        );
+        assert!(
+            worst > 0.3 * bound,
+            "the case did not load the bristles: {worst} of {bound}"
+        );
     }
 }
 
 #[test]
 fn magic_formula_presets_peak_where_published_and_never_exceed_d() {
-    let expected = [("dry", 0.180), ("wet", 0.088), ("snow", 0.312), ("ice", 0.389)];
+    let expected = [
+        ("dry", 0.180),
+        ("wet", 0.088),
+        ("snow", 0.312),
+        ("ice", 0.389),
+    ];
     for ((name, _, p), (ename, s_star)) in surfaces().into_iter().zip(expected) {
         assert_eq!(name, ename);
-        let tire = Tire { pacejka: p, ..Tire::default() };
-        let c = Curve { model: StaticMap::Pacejka, mode: Mode::Driving, speed: 20.0, r: 0.25 };
+        let tire = Tire {
+            pacejka: p,
+            ..Tire::default()
+        };
+        let c = Curve {
+            model: StaticMap::Pacejka,
+            mode: Mode::Driving,
+            speed: 20.0,
+            r: 0.25,
+        };
         let (s, mu) = c.peak(&tire);
-        assert!((s - s_star).abs() < 6e-4, "{name}: peak at {s}, not {s_star}");
-        assert!((mu - p.d).abs() < 1e-9, "{name}: peak μ = {mu}, not D = {}", p.d);
+        assert!(
+            (s - s_star).abs() < 6e-4,
+            "{name}: peak at {s}, not {s_star}"
+        );
+        assert!(
+            (mu - p.d).abs() < 1e-9,
+            "{name}: peak μ = {mu}, not D = {}",
+            p.d
+        );
         for i in 0..=10_000 {
             let x = f64::from(i) / 10_000.0;
             assert!(pacejka::mu(&p, x) <= p.d + 1e-15, "{name}: μ({x}) > D");
@@ -183,7 +258,10 @@ fn magic_formula_presets_peak_where_published_and_never_exceed_d() {
 
 #[test]
 fn stribeck_bounds_the_g_function() {
-    let p = LuGre { theta: 0.7, ..LuGre::default() };
+    let p = LuGre {
+        theta: 0.7,
+        ..LuGre::default()
+    };
     for i in -100..=100 {
         let v_r = f64::from(i) * 0.5;
         let g = stribeck::g(&p, v_r);

@@ -1,5 +1,7 @@
 //! The paper's numerical example (Section 4, Figs. 4-6) and the closed-loop invariants of MODEL.md.
 
+#![allow(clippy::float_cmp, reason = "exact values are asserted on purpose")]
+
 use tirelab::model::{Mode, StaticMap};
 use tirelab::sim::compare::compare;
 use tirelab::sim::{Friction, Integrator, Law, Setup, Summary, presets, run};
@@ -22,14 +24,27 @@ fn slip_settles_at_s_d_and_s_reaches_the_layer_within_the_reaching_bound() {
             s.scenario.v0 = 20.0;
             let r = run(&s).unwrap_or_else(|e| panic!("{mode:?} {friction:?}: {e}"));
             let sum = Summary::of(&r);
-            assert!((sum.final_slip - s.controller.s_d).abs() < 1e-4, "{mode:?} {friction:?}: s = {}", sum.final_slip);
+            assert!(
+                (sum.final_slip - s.controller.s_d).abs() < 1e-4,
+                "{mode:?} {friction:?}: s = {}",
+                sum.final_slip
+            );
             let reached = sum.reach_time.expect("S reaches the boundary layer");
             // reaching |S| = Φ takes (|S(0)| − Φ)/η ≤ |S(0)|/η
-            assert!(reached <= sum.reach_bound * 1.02 + 1e-6, "{mode:?} {friction:?}: {reached} > {}", sum.reach_bound);
+            assert!(
+                reached <= sum.reach_bound * 1.02 + 1e-6,
+                "{mode:?} {friction:?}: {reached} > {}",
+                sum.reach_bound
+            );
             // and once inside, S stays inside
             let i = r.series.t.partition_point(|&t| t < reached);
-            let out = r.series.sliding[i..].iter().fold(0.0f64, |m, x| m.max(x.abs()));
-            assert!(out <= s.controller.phi * 1.0001, "{mode:?} {friction:?}: |S| = {out} after reaching");
+            let out = r.series.sliding[i..]
+                .iter()
+                .fold(0.0f64, |m, x| m.max(x.abs()));
+            assert!(
+                out <= s.controller.phi * 1.0001,
+                "{mode:?} {friction:?}: |S| = {out} after reaching"
+            );
         }
     }
 }
@@ -43,7 +58,12 @@ fn distance_is_the_integral_of_speed() {
     let mut x = 0.0;
     for i in 1..se.len() {
         x += 0.5 * (se.t[i] - se.t[i - 1]) * (se.v[i] + se.v[i - 1]);
-        assert!((x - se.x[i]).abs() < 1e-9 * (1.0 + x), "t = {}: {x} vs {}", se.t[i], se.x[i]);
+        assert!(
+            (x - se.x[i]).abs() < 1e-9 * (1.0 + x),
+            "t = {}: {x} vs {}",
+            se.t[i],
+            se.x[i]
+        );
     }
     // and a finer fixed-step run agrees with it to the integrator's accuracy
     let mut fine = s;
@@ -68,7 +88,11 @@ fn dynamic_friction_peaks_above_three_times_the_static_and_goes_further() {
     );
     assert!(ratio > 3.0, "peak-force ratio {ratio}");
     // the peak is in the initial transient
-    assert!(b.peak_force.1 < 0.02, "dynamic peak at {} s", b.peak_force.1);
+    assert!(
+        b.peak_force.1 < 0.02,
+        "dynamic peak at {} s",
+        b.peak_force.1
+    );
     assert!(b.distance > a.distance, "{} vs {}", b.distance, a.distance);
     // both settle at s_d with a positive traction force
     assert!(a.steady_force > 0.0 && b.steady_force > 0.0);
@@ -105,15 +129,27 @@ fn the_rim_point_traces_a_cycloid_when_rolling_and_a_circle_when_spinning() {
     s.scenario.static_map = StaticMap::Pacejka;
     s.scenario.v0 = 0.0;
     s.scenario.omega0 = Some(20.0);
+    s.scenario.t_end = 0.5;
     let run_ = run(&s).expect("spinning");
     let se = &run_.series;
     for i in 0..se.len() {
         let d = se.x_p[i].hypot(se.y_p[i] - r);
-        assert!((d - r).abs() < 1e-6, "rim point {:.3e} off the circle at t = {}", d - r, se.t[i]);
+        assert!(
+            (d - r).abs() < 1e-6,
+            "rim point {:.3e} off the circle at t = {}",
+            d - r,
+            se.t[i]
+        );
     }
-    assert!(*se.phi.last().expect("phi") > std::f64::consts::TAU, "the wheel turned less than once");
+    assert!(
+        *se.phi.last().expect("phi") > std::f64::consts::TAU,
+        "the wheel turned less than once"
+    );
     // in between (the paper's dynamic run) the trace loops: the point moves backwards at times
     let c = compare(&presets::find("fig5").expect("fig5").setup()).expect("compare");
     let d = &c.dynamic.series;
-    assert!(d.x_p.windows(2).any(|w| w[1] < w[0] - 1e-6), "no loop in the slipping trace");
+    assert!(
+        d.x_p.windows(2).any(|w| w[1] < w[0] - 1e-6),
+        "no loop in the slipping trace"
+    );
 }

@@ -1,5 +1,7 @@
 //! Property tests over the whole parameter box the UI offers (its sliders' ranges).
 
+#![allow(clippy::float_cmp, reason = "exact values are asserted on purpose")]
+
 use proptest::prelude::*;
 use tirelab::model::distributed::steady_mu;
 use tirelab::model::spec::Spec;

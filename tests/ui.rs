@@ -1,6 +1,7 @@
 //! UI tests with egui_kittest on its wgpu renderer (lavapipe in CI): snapshots of the views and
 //! interactions through AccessKit labels.
 #![cfg(feature = "app")]
+#![allow(clippy::float_cmp, reason = "exact values are asserted on purpose")]
 
 use egui::accesskit::Role;
 use egui_kittest::kittest::Queryable as _;
@@ -10,7 +11,7 @@ use tirelab::app::state::{Family, State, View};
 
 /// Snapshot comparison: dify's colour threshold and no failing pixel beyond it.
 fn options() -> SnapshotOptions {
-    SnapshotOptions::new().threshold(0.6).failed_pixel_count_threshold(0)
+    SnapshotOptions::new().threshold(0.6).max_failed_pixels(0)
 }
 
 fn harness(state: State, size: [f32; 2]) -> Harness<'static, TireLab> {
@@ -28,7 +29,13 @@ fn harness(state: State, size: [f32; 2]) -> Harness<'static, TireLab> {
 
 #[test]
 fn first_screen_snapshot() {
-    let mut h = harness(State { show_help: false, ..State::default() }, [1000.0, 640.0]);
+    let mut h = harness(
+        State {
+            show_help: false,
+            ..State::default()
+        },
+        [1000.0, 640.0],
+    );
     h.run();
     h.snapshot_options("maps_surfaces", &options());
 }
@@ -48,11 +55,23 @@ fn dragging_the_b_slider_changes_the_plotted_curve() {
     h.drop_at(egui::pos2(rect.left() + 60.0, y));
     h.run();
     let app = h.state();
-    assert!(app.state.setup.pacejka.b > b_before, "B did not grow: {}", app.state.setup.pacejka.b);
+    assert!(
+        app.state.setup.pacejka.b > b_before,
+        "B did not grow: {}",
+        app.state.setup.pacejka.b
+    );
     let after = &app.derived.curves[0].points;
     assert_eq!(before.len(), after.len());
-    let moved = before.iter().zip(after).filter(|(a, b)| (a.y - b.y).abs() > 1e-9).count();
-    assert!(moved > before.len() / 2, "only {moved} of {} points moved", before.len());
+    let moved = before
+        .iter()
+        .zip(after)
+        .filter(|(a, b)| (a.y - b.y).abs() > 1e-9)
+        .count();
+    assert!(
+        moved > before.len() / 2,
+        "only {moved} of {} points moved",
+        before.len()
+    );
 }
 
 #[test]

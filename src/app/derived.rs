@@ -96,7 +96,14 @@ impl Derived {
     }
 }
 
-fn curve(tire: &Tire, c: &Curve, label: String, color: usize, primary: bool, magnitude: bool) -> CurveData {
+fn curve(
+    tire: &Tire,
+    c: &Curve,
+    label: String,
+    color: usize,
+    primary: bool,
+    magnitude: bool,
+) -> CurveData {
     let points = (0..CURVE_POINTS)
         .map(|i| {
             let s = i as f64 / (CURVE_POINTS - 1) as f64;
@@ -109,20 +116,39 @@ fn curve(tire: &Tire, c: &Curve, label: String, color: usize, primary: bool, mag
     let excess = (c.model.is_lugre() && worst > bound * (1.0 + BOUND_SLACK)).then_some(worst);
     let (s_peak, mu_peak) = c.peak(tire);
     let peak = (s_peak, if magnitude { mu_peak.abs() } else { mu_peak });
-    CurveData { label, color, primary, points, peak, model: c.model, excess }
+    CurveData {
+        label,
+        color,
+        primary,
+        points,
+        peak,
+        model: c.model,
+        excess,
+    }
 }
 
 /// The curves of the μ–s view for these settings.
 pub fn curves(setup: &Setup, maps: &MapsSettings) -> Vec<CurveData> {
     let tire = setup.tire();
-    let base = Curve { model: maps.model, mode: maps.mode, speed: maps.speed, r: setup.wheel.r };
+    let base = Curve {
+        model: maps.model,
+        mode: maps.mode,
+        speed: maps.speed,
+        r: setup.wheel.r,
+    };
     let m = maps.magnitude;
     match maps.family {
         Family::Surfaces => {
-            let c = Curve { model: StaticMap::Pacejka, ..base };
+            let c = Curve {
+                model: StaticMap::Pacejka,
+                ..base
+            };
             let mut v = vec![curve(&tire, &c, "current B, C, D, E".into(), 0, true, m)];
             for (i, (_, title, set)) in surfaces().into_iter().enumerate() {
-                let t = Tire { pacejka: set, ..tire };
+                let t = Tire {
+                    pacejka: set,
+                    ..tire
+                };
                 v.push(curve(&t, &c, title.to_string(), i + 1, false, m));
             }
             v
@@ -164,7 +190,14 @@ pub fn curves(setup: &Setup, maps: &MapsSettings) -> Vec<CurveData> {
             .filter(|(i, _)| maps.overlay[*i])
             .map(|(i, model)| {
                 let c = Curve { model, ..base };
-                curve(&tire, &c, model.label().to_string(), i, model == maps.model, m)
+                curve(
+                    &tire,
+                    &c,
+                    model.label().to_string(),
+                    i,
+                    model == maps.model,
+                    m,
+                )
             })
             .collect(),
     }

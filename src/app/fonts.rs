@@ -14,12 +14,23 @@ const SYMBOLS: &[u8] = include_bytes!("../../assets/fonts/NotoSansSymbols2-Subse
 /// The font definitions: Noto Sans with math and symbol fallbacks; Noto Sans Mono likewise.
 pub fn definitions() -> FontDefinitions {
     let mut defs = FontDefinitions::empty();
-    for (name, bytes) in [("sans", SANS), ("mono", MONO), ("math", MATH), ("symbols", SYMBOLS)] {
-        defs.font_data.insert(name.to_owned(), Arc::new(FontData::from_static(bytes)));
+    for (name, bytes) in [
+        ("sans", SANS),
+        ("mono", MONO),
+        ("math", MATH),
+        ("symbols", SYMBOLS),
+    ] {
+        defs.font_data
+            .insert(name.to_owned(), Arc::new(FontData::from_static(bytes)));
     }
     let fallbacks = ["math", "symbols"].map(str::to_owned);
-    let family = |first: &str| std::iter::once(first.to_owned()).chain(fallbacks.clone()).collect();
-    defs.families.insert(FontFamily::Proportional, family("sans"));
+    let family = |first: &str| {
+        std::iter::once(first.to_owned())
+            .chain(fallbacks.clone())
+            .collect()
+    };
+    defs.families
+        .insert(FontFamily::Proportional, family("sans"));
     defs.families.insert(FontFamily::Monospace, family("mono"));
     defs
 }

@@ -44,8 +44,11 @@ pub fn panel(ui: &mut Ui, text: &str) {
         ui.label(body.split_whitespace().collect::<Vec<_>>().join(" "));
         if !tryit.is_empty() {
             ui.label(
-                RichText::new(format!("Try: {}", tryit.split_whitespace().collect::<Vec<_>>().join(" ")))
-                    .italics(),
+                RichText::new(format!(
+                    "Try: {}",
+                    tryit.split_whitespace().collect::<Vec<_>>().join(" ")
+                ))
+                .italics(),
             );
         }
     });

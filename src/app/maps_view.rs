@@ -12,7 +12,13 @@ use crate::model::{Mode, StaticMap};
 use crate::sim::Setup;
 
 /// Draw the view.
-pub fn show(ui: &mut Ui, setup: &mut Setup, maps: &mut MapsSettings, derived: &Derived, show_help: bool) {
+pub fn show(
+    ui: &mut Ui,
+    setup: &mut Setup,
+    maps: &mut MapsSettings,
+    derived: &Derived,
+    show_help: bool,
+) {
     if show_help {
         help::panel(ui, help::MAPS);
     }
@@ -37,14 +43,19 @@ pub fn show(ui: &mut Ui, setup: &mut Setup, maps: &mut MapsSettings, derived: &D
                 .response
                 .on_hover_text("The model the family is drawn for (bold in the overlay).");
         }
-        ui.checkbox(&mut maps.magnitude, "|μ|")
-            .on_hover_text("Plot |μ| (braking curves positive, as in Fig. 3) instead of μ signed like v_r");
+        ui.checkbox(&mut maps.magnitude, "|μ|").on_hover_text(
+            "Plot |μ| (braking curves positive, as in Fig. 3) instead of μ signed like v_r",
+        );
         ui.selectable_value(&mut maps.mode, Mode::Braking, "braking");
         ui.selectable_value(&mut maps.mode, Mode::Driving, "driving");
         ui.add(
             egui::Slider::new(&mut maps.speed, 0.5..=60.0)
                 .logarithmic(true)
-                .text(if maps.mode == Mode::Braking { "v m/s" } else { "rω m/s" }),
+                .text(if maps.mode == Mode::Braking {
+                    "v m/s"
+                } else {
+                    "rω m/s"
+                }),
         )
         .on_hover_text(
             "The slip reference speed max(v, rω) the curves are drawn at: the vehicle speed \
@@ -64,11 +75,16 @@ pub fn show(ui: &mut Ui, setup: &mut Setup, maps: &mut MapsSettings, derived: &D
     let primary = derived.curves.iter().find(|c| c.primary);
     ui.horizontal_wrapped(|ui| {
         if let Some(c) = primary {
-            ui.label(format!("optimal slip s* = {:.4}, μ* = {:.4}", c.peak.0, c.peak.1));
+            ui.label(format!(
+                "optimal slip s* = {:.4}, μ* = {:.4}",
+                c.peak.0, c.peak.1
+            ));
             let sd_ok = c.peak.0 > 0.0 && c.peak.0 < 1.0;
             if ui
                 .add_enabled(sd_ok, egui::Button::new("set s_d = s*"))
-                .on_hover_text("Use the optimal slip of the bold curve as the controller's s_d (18).")
+                .on_hover_text(
+                    "Use the optimal slip of the bold curve as the controller's s_d (18).",
+                )
                 .clicked()
             {
                 setup.controller.s_d = c.peak.0.clamp(0.001, 0.999);
@@ -95,17 +111,32 @@ pub fn show(ui: &mut Ui, setup: &mut Setup, maps: &mut MapsSettings, derived: &D
     Plot::new("mu_s")
         .legend(Legend::default())
         .x_axis_label("slip s")
-        .y_axis_label(if maps.magnitude { "|μ| = |F|/Fn" } else if sign < 0.0 { "μ = F/Fn (braking: negative)" } else { "μ = F/Fn" })
+        .y_axis_label(if maps.magnitude {
+            "|μ| = |F|/Fn"
+        } else if sign < 0.0 {
+            "μ = F/Fn (braking: negative)"
+        } else {
+            "μ = F/Fn"
+        })
         .include_x(0.0)
         .include_x(1.0)
         .include_y(0.0)
         .allow_scroll(false)
         .show(ui, |plot| {
             // the curve the sliders edit goes on top
-            for c in derived.curves.iter().filter(|c| !c.primary).chain(derived.curves.iter().filter(|c| c.primary)) {
+            for c in derived
+                .curves
+                .iter()
+                .filter(|c| !c.primary)
+                .chain(derived.curves.iter().filter(|c| c.primary))
+            {
                 let color = theme::curve(c.color);
                 let width = if c.primary { 2.5 } else { 1.5 };
-                plot.line(Line::new(c.label.clone(), c.points.as_slice()).color(color).width(width));
+                plot.line(
+                    Line::new(c.label.clone(), c.points.as_slice())
+                        .color(color)
+                        .width(width),
+                );
             }
             if let Some(c) = primary {
                 plot.points(

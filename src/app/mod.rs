@@ -127,13 +127,25 @@ impl TireLab {
             ui.separator();
             ui.toggle_value(&mut self.state.show_help, "❓ Explain")
                 .on_hover_text("Show what each view is and what to try");
-            if ui.add_enabled(!self.undo.is_empty(), egui::Button::new("⟲ Undo")).on_hover_text("Undo the last change (Ctrl+Z)").clicked() {
+            if ui
+                .add_enabled(!self.undo.is_empty(), egui::Button::new("⟲ Undo"))
+                .on_hover_text("Undo the last change (Ctrl+Z)")
+                .clicked()
+            {
                 self.undo();
             }
-            if ui.add_enabled(!self.redo.is_empty(), egui::Button::new("⟳ Redo")).on_hover_text("Redo (Ctrl+Shift+Z)").clicked() {
+            if ui
+                .add_enabled(!self.redo.is_empty(), egui::Button::new("⟳ Redo"))
+                .on_hover_text("Redo (Ctrl+Shift+Z)")
+                .clicked()
+            {
                 self.redo();
             }
-            if ui.button("Reset").on_hover_text("All parameters back to the paper's example").clicked() {
+            if ui
+                .button("Reset")
+                .on_hover_text("All parameters back to the paper's example")
+                .clicked()
+            {
                 self.state.setup = Setup::default();
             }
         });
@@ -175,14 +187,23 @@ impl TireLab {
             ),
             View::Time => time_view::show(ui, &self.derived, self.state.show_help, r),
             View::Wheel => {
-                wheel_view::show(ui, &self.derived, &mut self.state.playback, self.state.show_help, r);
+                wheel_view::show(
+                    ui,
+                    &self.derived,
+                    &mut self.state.playback,
+                    self.state.show_help,
+                    r,
+                );
             }
         }
     }
 
     fn keyboard(&mut self, ui: &Ui) {
         let (undo, redo) = ui.input_mut(|i| {
-            let redo = i.consume_key(egui::Modifiers::COMMAND | egui::Modifiers::SHIFT, egui::Key::Z);
+            let redo = i.consume_key(
+                egui::Modifiers::COMMAND | egui::Modifiers::SHIFT,
+                egui::Key::Z,
+            );
             let undo = i.consume_key(egui::Modifiers::COMMAND, egui::Key::Z);
             (undo, redo)
         });
@@ -194,7 +215,8 @@ impl TireLab {
     }
 
     fn update_derived(&mut self) {
-        self.derived.update_maps(&self.state.setup, &self.state.maps);
+        self.derived
+            .update_maps(&self.state.setup, &self.state.maps);
         if self.state.view != View::Maps {
             self.derived.update_runs(&self.state.setup);
         }
@@ -205,13 +227,18 @@ impl eframe::App for TireLab {
     fn ui(&mut self, ui: &mut Ui, _frame: &mut eframe::Frame) {
         let start = web_time::Instant::now();
         let now = start;
-        let dt = self.last_frame.map_or(0.0, |l| (now - l).as_secs_f64()).min(0.1);
+        let dt = self
+            .last_frame
+            .map_or(0.0, |l| (now - l).as_secs_f64())
+            .min(0.1);
         self.last_frame = Some(now);
         self.keyboard(ui);
         self.update_derived();
         if let Some(runs) = self.derived.ok_runs() {
             let t_end = runs.runs.dynamic.series.t.last().copied().unwrap_or(0.0);
-            if self.state.view == View::Wheel && wheel_view::advance(&mut self.state.playback, dt, t_end) {
+            if self.state.view == View::Wheel
+                && wheel_view::advance(&mut self.state.playback, dt, t_end)
+            {
                 ui.ctx().request_repaint();
             }
         }
@@ -232,11 +259,14 @@ impl eframe::App for TireLab {
                 });
             });
         } else {
-            egui::Panel::left("params").resizable(true).default_size(330.0).show(ui, |ui| {
-                egui::ScrollArea::vertical().show(ui, |ui| {
-                    params_panel::show(ui, &mut self.state.setup, &mut self.notice);
+            egui::Panel::left("params")
+                .resizable(true)
+                .default_size(330.0)
+                .show(ui, |ui| {
+                    egui::ScrollArea::vertical().show(ui, |ui| {
+                        params_panel::show(ui, &mut self.state.setup, &mut self.notice);
+                    });
                 });
-            });
             egui::CentralPanel::default().show(ui, |ui| self.central(ui));
         }
         self.commit(ui);
@@ -245,10 +275,19 @@ impl eframe::App for TireLab {
             self.update_derived();
         }
         let ms = start.elapsed().as_secs_f64() * 1e3;
-        self.frame_ms = if self.frame_ms == 0.0 { ms } else { 0.8 * self.frame_ms + 0.2 * ms };
+        self.frame_ms = if self.frame_ms == 0.0 {
+            ms
+        } else {
+            0.8 * self.frame_ms + 0.2 * ms
+        };
         let widgets = probe::take(ui.ctx());
         #[cfg(target_arch = "wasm32")]
-        web::publish_stats(self.frame_ms, &self.derived, &widgets, self.notice.as_deref());
+        web::publish_stats(
+            self.frame_ms,
+            &self.derived,
+            &widgets,
+            self.notice.as_deref(),
+        );
         let _ = widgets;
     }
 

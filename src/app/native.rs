@@ -12,10 +12,16 @@ pub fn run() -> ExitCode {
         renderer: eframe::Renderer::Wgpu,
         ..Default::default()
     };
-    match eframe::run_native("tirelab", options, Box::new(|cc| Ok(Box::new(super::TireLab::new(cc))))) {
+    match eframe::run_native(
+        "tirelab",
+        options,
+        Box::new(|cc| Ok(Box::new(super::TireLab::new(cc)))),
+    ) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
-            eprintln!("tirelab: cannot open the window: {e} (for headless use, see 'tirelab --help')");
+            eprintln!(
+                "tirelab: cannot open the window: {e} (for headless use, see 'tirelab --help')"
+            );
             ExitCode::from(1)
         }
     }

@@ -13,7 +13,11 @@ use crate::sim::{Controller, Estimate, Friction, Integrator, Law, Scenario, Setu
 fn spec_slider<T>(ui: &mut Ui, spec: &Spec<T>, target: &mut T) -> bool {
     let old = (spec.get)(target);
     let mut value = old;
-    let unit = if spec.unit.is_empty() { String::new() } else { format!(" {}", spec.unit) };
+    let unit = if spec.unit.is_empty() {
+        String::new()
+    } else {
+        format!(" {}", spec.unit)
+    };
     let response = ui
         .add(
             Slider::new(&mut value, spec.slider.0..=spec.slider.1)
@@ -24,7 +28,10 @@ fn spec_slider<T>(ui: &mut Ui, spec: &Spec<T>, target: &mut T) -> bool {
         )
         .on_hover_text(spec.doc.split_whitespace().collect::<Vec<_>>().join(" "));
     super::probe::record(ui, format!("slider:{}", spec.key), response.rect);
-    #[expect(clippy::float_cmp, reason = "an unchanged value is bit-for-bit the same")]
+    #[expect(
+        clippy::float_cmp,
+        reason = "an unchanged value is bit-for-bit the same"
+    )]
     let changed = value != old;
     if changed && spec.is_valid(value) {
         (spec.set)(target, value);
@@ -51,7 +58,10 @@ fn choice<T: PartialEq + Copy>(
     tooltip: &str,
 ) -> bool {
     let before = *value;
-    let current = options.iter().find(|(v, _)| *v == *value).map_or("?", |(_, l)| *l);
+    let current = options
+        .iter()
+        .find(|(v, _)| *v == *value)
+        .map_or("?", |(_, l)| *l);
     ComboBox::from_id_salt(id)
         .selected_text(current)
         .show_ui(ui, |ui| {
@@ -112,7 +122,10 @@ pub fn show(ui: &mut Ui, setup: &mut Setup, notice: &mut Option<String>) {
                 "damping",
                 "σ1 reading",
                 &mut setup.lugre.damping,
-                &[(Damping::Partial, "partial ∂δz/∂t"), (Damping::Bristle, "bristle rate (1999 γ)")],
+                &[
+                    (Damping::Partial, "partial ∂δz/∂t"),
+                    (Damping::Bristle, "bristle rate (1999 γ)"),
+                ],
                 "Which rate σ1 multiplies in the distributed model (7). Partial: zero in steady \
                  state. Bristle rate: the 1999 paper's γ = 1 − σ1|v_r|/g, which with σ1 of order \
                  1 s/m pushes |μ| above θμs.",
@@ -123,7 +136,11 @@ pub fn show(ui: &mut Ui, setup: &mut Setup, notice: &mut Option<String>) {
         group_sliders(ui, Pacejka::SPECS, Group::MagicFormula, &mut setup.pacejka);
         ui.horizontal_wrapped(|ui| {
             for (name, title, set) in crate::model::presets::surfaces() {
-                if ui.selectable_label(setup.pacejka == set, name).on_hover_text(title).clicked() {
+                if ui
+                    .selectable_label(setup.pacejka == set, name)
+                    .on_hover_text(title)
+                    .clicked()
+                {
                     setup.pacejka = set;
                     *notice = Some(format!(
                         "Magic formula: {title}. {}",
@@ -134,7 +151,12 @@ pub fn show(ui: &mut Ui, setup: &mut Setup, notice: &mut Option<String>) {
         });
     });
     section(ui, "Burckhardt: c1, c2, c3", false, |ui| {
-        group_sliders(ui, Burckhardt::SPECS, Group::Burckhardt, &mut setup.burckhardt);
+        group_sliders(
+            ui,
+            Burckhardt::SPECS,
+            Group::Burckhardt,
+            &mut setup.burckhardt,
+        );
     });
     section(ui, "Wheel: m, J, r", false, |ui| {
         group_sliders(ui, Wheel::SPECS, Group::Wheel, &mut setup.wheel);
@@ -146,15 +168,29 @@ pub fn show(ui: &mut Ui, setup: &mut Setup, notice: &mut Option<String>) {
                 "law",
                 "law",
                 &mut setup.controller.law,
-                &[(Law::Sat, "k·sat(S/Φ)"), (Law::Sgn, "k·sgn(S)"), (Law::Off, "off (constant u)")],
+                &[
+                    (Law::Sat, "k·sat(S/Φ)"),
+                    (Law::Sgn, "k·sgn(S)"),
+                    (Law::Off, "off (constant u)"),
+                ],
                 "The switching term of (18): the smoothed sat of the paper's figures, the \
                  discontinuous sgn of (21), or no controller at all.",
             );
         });
-        group_sliders(ui, Controller::SPECS, Group::Controller, &mut setup.controller);
+        group_sliders(
+            ui,
+            Controller::SPECS,
+            Group::Controller,
+            &mut setup.controller,
+        );
         ui.horizontal(|ui| {
-            let mut options: Vec<(Estimate, &str)> = vec![(Estimate::Plant, "the wheel's own force")];
-            options.extend(StaticMap::ALL.iter().map(|m| (Estimate::Map(*m), m.label())));
+            let mut options: Vec<(Estimate, &str)> =
+                vec![(Estimate::Plant, "the wheel's own force")];
+            options.extend(
+                StaticMap::ALL
+                    .iter()
+                    .map(|m| (Estimate::Map(*m), m.label())),
+            );
             choice(
                 ui,
                 "estimate",
@@ -174,12 +210,16 @@ pub fn show(ui: &mut Ui, setup: &mut Setup, notice: &mut Option<String>) {
                 "mode",
                 "mode",
                 &mut sc.mode,
-                &[(Mode::Driving, "driving (traction)"), (Mode::Braking, "braking (ABS)")],
+                &[
+                    (Mode::Driving, "driving (traction)"),
+                    (Mode::Braking, "braking (ABS)"),
+                ],
                 "Traction (the paper's example) or its braking mirror.",
             );
         });
         ui.horizontal(|ui| {
-            let options: Vec<(StaticMap, &str)> = StaticMap::ALL.iter().map(|m| (*m, m.label())).collect();
+            let options: Vec<(StaticMap, &str)> =
+                StaticMap::ALL.iter().map(|m| (*m, m.label())).collect();
             choice(
                 ui,
                 "static_map",
@@ -213,7 +253,10 @@ pub fn show(ui: &mut Ui, setup: &mut Setup, notice: &mut Option<String>) {
                 "integrator",
                 "integrator",
                 &mut sc.integrator,
-                &[(Integrator::Fixed, "ROS2, fixed Δt"), (Integrator::Adaptive, "ROS2, adaptive")],
+                &[
+                    (Integrator::Fixed, "ROS2, fixed Δt"),
+                    (Integrator::Adaptive, "ROS2, adaptive"),
+                ],
                 "ROS2 is a 2nd-order L-stable linearly implicit scheme: stable at any step for \
                  the stiff bristle, damping and controller dynamics. Adaptive controls the step \
                  with its embedded 1st-order estimate to rtol.",
@@ -248,13 +291,19 @@ fn kappa_row(ui: &mut Ui, p: &mut LuGre) {
 }
 
 fn section(ui: &mut Ui, title: &str, open: bool, body: impl FnOnce(&mut Ui)) {
-    egui::CollapsingHeader::new(RichText::new(title).strong()).default_open(open).show(ui, body);
+    egui::CollapsingHeader::new(RichText::new(title).strong())
+        .default_open(open)
+        .show(ui, body);
 }
 
 fn presets_menu(ui: &mut Ui, setup: &mut Setup, notice: &mut Option<String>) {
     ui.horizontal_wrapped(|ui| {
         ui.label("Presets:");
-        for group in [PresetGroup::Figure, PresetGroup::ParameterSet, PresetGroup::Surface] {
+        for group in [
+            PresetGroup::Figure,
+            PresetGroup::ParameterSet,
+            PresetGroup::Surface,
+        ] {
             let title = match group {
                 PresetGroup::Figure => "paper figures",
                 PresetGroup::ParameterSet => "parameter sets",

@@ -16,11 +16,16 @@ fn id() -> Id {
 pub fn record(ui: &Ui, name: impl Into<String>, rect: Rect) {
     if cfg!(target_arch = "wasm32") {
         let name = name.into();
-        ui.ctx().data_mut(|d| d.get_temp_mut_or_default::<Probe>(id()).0.push((name, rect)));
+        ui.ctx().data_mut(|d| {
+            d.get_temp_mut_or_default::<Probe>(id())
+                .0
+                .push((name, rect));
+        });
     }
 }
 
 /// Take this frame's rectangles (and start the next frame empty).
 pub fn take(ctx: &egui::Context) -> Probe {
-    ctx.data_mut(|d| d.remove_temp::<Probe>(id())).unwrap_or_default()
+    ctx.data_mut(|d| d.remove_temp::<Probe>(id()))
+        .unwrap_or_default()
 }

@@ -110,7 +110,11 @@ pub struct Playback {
 
 impl Default for Playback {
     fn default() -> Self {
-        Self { t: 0.3, rate: 0.05, playing: false }
+        Self {
+            t: 0.3,
+            rate: 0.05,
+            playing: false,
+        }
     }
 }
 
@@ -148,7 +152,9 @@ impl Default for State {
 impl State {
     /// Restore from saved JSON: defaults with a notice when it is unreadable or invalid.
     pub fn restore(text: Option<&str>) -> (Self, Option<String>) {
-        let Some(text) = text else { return (Self::default(), None) };
+        let Some(text) = text else {
+            return (Self::default(), None);
+        };
         match serde_json::from_str::<Self>(text) {
             Ok(s) if s.version > STATE_VERSION => (
                 Self::default(),
@@ -158,15 +164,25 @@ impl State {
                 )),
             ),
             Ok(s) => match s.setup.validate() {
-                Ok(()) => (Self { version: STATE_VERSION, ..s }, None),
+                Ok(()) => (
+                    Self {
+                        version: STATE_VERSION,
+                        ..s
+                    },
+                    None,
+                ),
                 Err(e) => (
                     Self::default(),
-                    Some(format!("The saved parameters were invalid ({e}); defaults were loaded.")),
+                    Some(format!(
+                        "The saved parameters were invalid ({e}); defaults were loaded."
+                    )),
                 ),
             },
             Err(e) => (
                 Self::default(),
-                Some(format!("The saved state could not be read ({e}); defaults were loaded.")),
+                Some(format!(
+                    "The saved state could not be read ({e}); defaults were loaded."
+                )),
             ),
         }
     }

@@ -21,16 +21,36 @@ fn pairs(t: &[f64], y: impl Iterator<Item = f64>) -> Vec<[f64; 2]> {
 }
 
 const QUANTITIES: [Quantity; 6] = [
-    Quantity { title: "torque u", unit: "N m", get: |s| pairs(&s.t, s.torque.iter().copied()) },
-    Quantity { title: "slip s", unit: "", get: |s| pairs(&s.t, s.s.iter().copied()) },
-    Quantity { title: "friction force F", unit: "N", get: |s| pairs(&s.t, s.force.iter().copied()) },
-    Quantity { title: "speed v", unit: "m/s", get: |s| pairs(&s.t, s.v.iter().copied()) },
+    Quantity {
+        title: "torque u",
+        unit: "N m",
+        get: |s| pairs(&s.t, s.torque.iter().copied()),
+    },
+    Quantity {
+        title: "slip s",
+        unit: "",
+        get: |s| pairs(&s.t, s.s.iter().copied()),
+    },
+    Quantity {
+        title: "friction force F",
+        unit: "N",
+        get: |s| pairs(&s.t, s.force.iter().copied()),
+    },
+    Quantity {
+        title: "speed v",
+        unit: "m/s",
+        get: |s| pairs(&s.t, s.v.iter().copied()),
+    },
     Quantity {
         title: "sliding variable S",
         unit: "m/s",
         get: |s| pairs(&s.t, s.sliding.iter().copied()),
     },
-    Quantity { title: "distance x", unit: "m", get: |s| pairs(&s.t, s.x.iter().copied()) },
+    Quantity {
+        title: "distance x",
+        unit: "m",
+        get: |s| pairs(&s.t, s.x.iter().copied()),
+    },
 ];
 
 /// Draw the view.
@@ -49,11 +69,16 @@ pub fn show(ui: &mut Ui, derived: &Derived, show_help: bool, r: f64) {
     numbers(ui, runs);
     let link = egui::Id::unique("time_link");
     let columns = if ui.available_width() > 700.0 { 2 } else { 1 };
-    let plot_h = ((ui.available_height() - 20.0) / (QUANTITIES.len() as f32 / columns as f32).ceil())
-        .clamp(120.0, 260.0);
+    let plot_h = ((ui.available_height() - 20.0)
+        / (QUANTITIES.len() as f32 / columns as f32).ceil())
+    .clamp(120.0, 260.0);
     Grid::new("time_plots").num_columns(columns).show(ui, |ui| {
         for (i, q) in QUANTITIES.iter().enumerate() {
-            let width = ui.available_width().min(if columns == 2 { 0.5 * ui.ctx().content_rect().width() } else { f32::INFINITY });
+            let width = ui.available_width().min(if columns == 2 {
+                0.5 * ui.ctx().content_rect().width()
+            } else {
+                f32::INFINITY
+            });
             ui.vertical(|ui| {
                 ui.set_width(width.max(200.0) - 20.0);
                 Plot::new(q.title)
@@ -62,16 +87,26 @@ pub fn show(ui: &mut Ui, derived: &Derived, show_help: bool, r: f64) {
                     .link_axis(link, [true, false])
                     .link_cursor(link, [true, false])
                     .x_axis_label("t (s)")
-                    .y_axis_label(if q.unit.is_empty() { q.title.to_string() } else { format!("{} ({})", q.title, q.unit) })
+                    .y_axis_label(if q.unit.is_empty() {
+                        q.title.to_string()
+                    } else {
+                        format!("{} ({})", q.title, q.unit)
+                    })
                     .allow_scroll(false)
                     .show(ui, |plot| {
                         plot.line(
-                            Line::new("static (Fig. 4)", PlotPoints::from((q.get)(&runs.runs.fixed.series)))
-                                .color(theme::STATIC),
+                            Line::new(
+                                "static (Fig. 4)",
+                                PlotPoints::from((q.get)(&runs.runs.fixed.series)),
+                            )
+                            .color(theme::STATIC),
                         );
                         plot.line(
-                            Line::new("dynamic (Fig. 5)", PlotPoints::from((q.get)(&runs.runs.dynamic.series)))
-                                .color(theme::DYNAMIC),
+                            Line::new(
+                                "dynamic (Fig. 5)",
+                                PlotPoints::from((q.get)(&runs.runs.dynamic.series)),
+                            )
+                            .color(theme::DYNAMIC),
                         );
                         if q.title == "speed v" {
                             for (name, run, color) in [
@@ -107,11 +142,29 @@ fn numbers(ui: &mut Ui, runs: &Runs) {
             ui.label(name);
             ui.label(format!("{x:.digits$} {unit}"));
             ui.label(format!("{y:.digits$} {unit}"));
-            ui.label(if x.abs() > 0.0 { format!("{:.2}", y / x) } else { "–".into() });
+            ui.label(if x.abs() > 0.0 {
+                format!("{:.2}", y / x)
+            } else {
+                "–".into()
+            });
             ui.end_row();
         };
-        row(ui, "peak |F| during the transient", a.peak_force.0, b.peak_force.0, "N", 0);
-        row(ui, "steady-state F (last 20 %)", a.steady_force, b.steady_force, "N", 0);
+        row(
+            ui,
+            "peak |F| during the transient",
+            a.peak_force.0,
+            b.peak_force.0,
+            "N",
+            0,
+        );
+        row(
+            ui,
+            "steady-state F (last 20 %)",
+            a.steady_force,
+            b.steady_force,
+            "N",
+            0,
+        );
         row(ui, "final slip", a.final_slip, b.final_slip, "", 4);
         row(ui, "distance travelled", a.distance, b.distance, "m", 3);
     });

@@ -18,12 +18,18 @@ pub fn set_backend(name: String) {
 pub fn start() {
     eframe::WebLogger::init(log::LevelFilter::Warn).ok();
     wasm_bindgen_futures::spawn_local(async {
-        let Some(document) = web_sys::window().and_then(|w| w.document()) else { return };
+        let Some(document) = web_sys::window().and_then(|w| w.document()) else {
+            return;
+        };
         let Some(canvas) = document
             .get_element_by_id("tirelab_canvas")
             .and_then(|e| e.dyn_into::<web_sys::HtmlCanvasElement>().ok())
         else {
-            set_status(&document, "tirelab: the page has no canvas to draw on.", true);
+            set_status(
+                &document,
+                "tirelab: the page has no canvas to draw on.",
+                true,
+            );
             return;
         };
         let runner = eframe::WebRunner::new();
@@ -43,7 +49,10 @@ pub fn start() {
             }
             Err(e) => set_status(
                 &document,
-                &format!("tirelab could not start: {}", e.as_string().unwrap_or_else(|| format!("{e:?}"))),
+                &format!(
+                    "tirelab could not start: {}",
+                    e.as_string().unwrap_or_else(|| format!("{e:?}"))
+                ),
                 true,
             ),
         }
@@ -61,17 +70,18 @@ fn set_status(document: &web_sys::Document, text: &str, error: bool) {
 
 /// Poll for a panic and show its message (eframe stops painting after one).
 fn watch_for_panic(runner: eframe::WebRunner, document: web_sys::Document) {
-    let Some(window) = web_sys::window() else { return };
+    let Some(window) = web_sys::window() else {
+        return;
+    };
     let closure = wasm_bindgen::closure::Closure::<dyn FnMut()>::new(move || {
-        if let Some(summary) = runner.panic_summary() {
-            if let Some(el) = document.get_element_by_id("panic") {
-                if el.get_attribute("hidden").is_some() {
-                    if let Some(msg) = document.get_element_by_id("panic_message") {
-                        msg.set_text_content(Some(&summary.message()));
-                    }
-                    let _ = el.remove_attribute("hidden");
-                }
+        if let Some(summary) = runner.panic_summary()
+            && let Some(el) = document.get_element_by_id("panic")
+            && el.get_attribute("hidden").is_some()
+        {
+            if let Some(msg) = document.get_element_by_id("panic_message") {
+                msg.set_text_content(Some(&summary.message()));
             }
+            let _ = el.remove_attribute("hidden");
         }
     });
     let _ = window.set_interval_with_callback_and_timeout_and_arguments_0(
@@ -88,7 +98,9 @@ pub fn publish_stats(
     widgets: &super::probe::Probe,
     notice: Option<&str>,
 ) {
-    let Some(window) = web_sys::window() else { return };
+    let Some(window) = web_sys::window() else {
+        return;
+    };
     let obj = js_sys::Object::new();
     let set = |k: &str, v: f64| {
         let _ = js_sys::Reflect::set(&obj, &JsValue::from_str(k), &JsValue::from_f64(v));
@@ -119,6 +131,10 @@ pub fn publish_stats(
         &notice.map_or(JsValue::NULL, JsValue::from_str),
     );
     let backend = BACKEND.with(|b| b.borrow().clone());
-    let _ = js_sys::Reflect::set(&obj, &JsValue::from_str("backend"), &JsValue::from_str(&backend));
+    let _ = js_sys::Reflect::set(
+        &obj,
+        &JsValue::from_str("backend"),
+        &JsValue::from_str(&backend),
+    );
     let _ = js_sys::Reflect::set(&window, &JsValue::from_str("tirelabStats"), &obj);
 }

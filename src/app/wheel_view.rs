@@ -11,8 +11,14 @@ use crate::render::wheel_pass::WheelCallback;
 use crate::render::wheel_scene::{Lane, Palette, build};
 
 /// Playback rates offered (simulated seconds per second).
-const RATES: [(f64, &str); 6] =
-    [(1.0, "1×"), (0.5, "1/2"), (0.2, "1/5"), (0.05, "1/20"), (0.02, "1/50"), (0.01, "1/100")];
+const RATES: [(f64, &str); 6] = [
+    (1.0, "1×"),
+    (0.5, "1/2"),
+    (0.2, "1/5"),
+    (0.05, "1/20"),
+    (0.02, "1/50"),
+    (0.01, "1/100"),
+];
 
 /// Advance playback by the frame's time; returns whether a repaint is needed.
 pub fn advance(playback: &mut Playback, dt_real: f64, t_end: f64) -> bool {
@@ -30,8 +36,15 @@ pub fn advance(playback: &mut Playback, dt_real: f64, t_end: f64) -> bool {
 /// The playback controls.
 pub fn controls(ui: &mut Ui, playback: &mut Playback, t_end: f64) {
     ui.horizontal_wrapped(|ui| {
-        let label = if playback.playing { "⏸ pause" } else { "▶ play" };
-        if ui.button(label).on_hover_text("Play or pause (space)").clicked()
+        let label = if playback.playing {
+            "⏸ pause"
+        } else {
+            "▶ play"
+        };
+        if ui
+            .button(label)
+            .on_hover_text("Play or pause (space)")
+            .clicked()
             || ui.input(|i| i.key_pressed(egui::Key::Space))
         {
             if !playback.playing && playback.t >= t_end {
@@ -39,11 +52,20 @@ pub fn controls(ui: &mut Ui, playback: &mut Playback, t_end: f64) {
             }
             playback.playing = !playback.playing;
         }
-        if ui.button("⏮ start").on_hover_text("Back to t = 0").clicked() {
+        if ui
+            .button("⏮ start")
+            .on_hover_text("Back to t = 0")
+            .clicked()
+        {
             playback.t = 0.0;
         }
         egui::ComboBox::from_id_salt("rate")
-            .selected_text(RATES.iter().find(|r| r.0 == playback.rate).map_or("?", |r| r.1))
+            .selected_text(
+                RATES
+                    .iter()
+                    .find(|r| (r.0 - playback.rate).abs() < 1e-12)
+                    .map_or("?", |r| r.1),
+            )
             .show_ui(ui, |ui| {
                 for (rate, label) in RATES {
                     ui.selectable_value(&mut playback.rate, rate, label);
@@ -81,22 +103,54 @@ pub fn show(ui: &mut Ui, derived: &Derived, playback: &mut Playback, show_help: 
 
 /// The wgpu picture itself, `size` points large.
 pub fn wheel_canvas(ui: &mut Ui, derived: &Derived, t: f64, size: Vec2, r: f64) {
-    let Some(runs) = derived.ok_runs() else { return };
+    let Some(runs) = derived.ok_runs() else {
+        return;
+    };
     let (rect, _response) = ui.allocate_exact_size(size, Sense::hover());
     let dark = ui.visuals().dark_mode;
     let palette = if dark {
-        Palette { ground: [150, 150, 150, 255], tire: [40, 40, 44, 255], rim: [95, 98, 105, 255], spokes: [210, 210, 215, 255] }
+        Palette {
+            ground: [150, 150, 150, 255],
+            tire: [40, 40, 44, 255],
+            rim: [95, 98, 105, 255],
+            spokes: [210, 210, 215, 255],
+        }
     } else {
-        Palette { ground: [90, 90, 90, 255], tire: [45, 45, 50, 255], rim: [170, 172, 178, 255], spokes: [30, 30, 35, 255] }
+        Palette {
+            ground: [90, 90, 90, 255],
+            tire: [45, 45, 50, 255],
+            rim: [170, 172, 178, 255],
+            spokes: [30, 30, 35, 255],
+        }
     };
     let lanes = [
-        Lane { series: &runs.runs.fixed.series, color: theme::rgba(theme::STATIC) },
-        Lane { series: &runs.runs.dynamic.series, color: theme::rgba(theme::DYNAMIC) },
+        Lane {
+            series: &runs.runs.fixed.series,
+            color: theme::rgba(theme::STATIC),
+        },
+        Lane {
+            series: &runs.runs.dynamic.series,
+            color: theme::rgba(theme::DYNAMIC),
+        },
     ];
-    let (mesh, layout) = build(&lanes, t, r, [f64::from(rect.width()), f64::from(rect.height())], &palette);
+    let (mesh, layout) = build(
+        &lanes,
+        t,
+        r,
+        [f64::from(rect.width()), f64::from(rect.height())],
+        &palette,
+    );
     let Some(camera) = layout.camera else { return };
     let painter = ui.painter_at(rect);
-    painter.add(WheelCallback { id: 1, rect, camera, mesh }.into_shape());
+    painter.add(
+        WheelCallback {
+            id: 1,
+            rect,
+            camera,
+            mesh,
+        }
+        .into_shape(),
+    );
     // labels on top, in egui
     let to_screen = |p: [f64; 2]| {
         egui::pos2(
@@ -114,7 +168,10 @@ pub fn wheel_canvas(ui: &mut Ui, derived: &Derived, t: f64, size: Vec2, r: f64) 
             text_color,
         );
     }
-    let names = [("static (Fig. 4)", theme::STATIC, &runs.fixed), ("dynamic (Fig. 5)", theme::DYNAMIC, &runs.dynamic)];
+    let names = [
+        ("static (Fig. 4)", theme::STATIC, &runs.fixed),
+        ("dynamic (Fig. 5)", theme::DYNAMIC, &runs.dynamic),
+    ];
     for ((label_pos, _), (name, color, summary)) in layout.lanes.iter().zip(names) {
         let s = &runs.runs.fixed.series;
         let _ = s;

@@ -4,9 +4,9 @@ use std::fmt::Write as _;
 
 use clap::{Arg, ArgAction, ArgMatches, Command, value_parser};
 
+use super::CliError;
 use super::output::{Col, Format, csv, json};
 use super::params::{add_param_args, setup_from};
-use super::CliError;
 use crate::model::map::{check_slips, even_grid};
 use crate::model::slip::operating_point;
 use crate::model::{Curve, StaticMap};
@@ -87,7 +87,9 @@ pub fn command() -> Command {
         ))
         .subcommand(add_param_args(
             Command::new("paper")
-                .about("The paper's numerical example: static (Fig. 4) vs dynamic (Fig. 5) friction")
+                .about(
+                    "The paper's numerical example: static (Fig. 4) vs dynamic (Fig. 5) friction",
+                )
                 .long_about(
                     "Runs the traction controller on the static map (12) and on the lumped model \
                      (4)-(5) with the same parameters (any flags apply to both) and compares them \
@@ -96,7 +98,8 @@ pub fn command() -> Command {
         ))
         .subcommand(Command::new("presets").about("List the named setups and their provenance"))
         .subcommand(add_param_args(
-            Command::new("params").about("Print the setup the flags describe, as JSON for --params"),
+            Command::new("params")
+                .about("Print the setup the flags describe, as JSON for --params"),
         ))
 }
 
@@ -108,7 +111,9 @@ pub fn dispatch(m: &ArgMatches) -> Result<String, CliError> {
         Some(("paper", sub)) => paper(sub),
         Some(("presets", _)) => Ok(presets_list()),
         Some(("params", sub)) => Ok(setup_from(sub)?.to_json() + "\n"),
-        _ => Err(CliError::usage("a subcommand is needed; see 'tirelab --help'")),
+        _ => Err(CliError::usage(
+            "a subcommand is needed; see 'tirelab --help'",
+        )),
     }
 }
 
@@ -126,15 +131,25 @@ fn map(m: &ArgMatches) -> Result<String, CliError> {
         .and_then(|n| StaticMap::from_name(n))
         .unwrap_or(setup.scenario.static_map);
     let speed = m.get_one::<f64>("v").copied().unwrap_or(20.0);
-    let curve = Curve { model, mode: setup.scenario.mode, speed, r: setup.wheel.r };
-    curve.validate().map_err(|e| CliError::usage(e.to_string()))?;
+    let curve = Curve {
+        model,
+        mode: setup.scenario.mode,
+        speed,
+        r: setup.wheel.r,
+    };
+    curve
+        .validate()
+        .map_err(|e| CliError::usage(e.to_string()))?;
     let slips = match m.get_one::<String>("s") {
         Some(list) => {
             let slips = list
                 .split(',')
                 .map(|x| {
                     x.trim().parse::<f64>().map_err(|_| {
-                        CliError::usage(format!("--s takes comma-separated numbers, not '{}'", x.trim()))
+                        CliError::usage(format!(
+                            "--s takes comma-separated numbers, not '{}'",
+                            x.trim()
+                        ))
                     })
                 })
                 .collect::<Result<Vec<_>, _>>()?;
@@ -152,17 +167,42 @@ fn map(m: &ArgMatches) -> Result<String, CliError> {
     curve.eval_into(&tire, &slips, &mut mu);
     let fn_ = setup.wheel.normal_force();
     let force: Vec<f64> = mu.iter().map(|x| x * fn_).collect();
-    let (v, omega): (Vec<f64>, Vec<f64>) =
-        slips.iter().map(|&s| operating_point(curve.mode, speed, s, curve.r)).unzip();
+    let (v, omega): (Vec<f64>, Vec<f64>) = slips
+        .iter()
+        .map(|&s| operating_point(curve.mode, speed, s, curve.r))
+        .unzip();
     if let Some(i) = mu.iter().position(|x| !x.is_finite()) {
-        return Err(CliError::runtime(format!("μ is not finite at s = {}", slips[i])));
+        return Err(CliError::runtime(format!(
+            "μ is not finite at s = {}",
+            slips[i]
+        )));
     }
     let cols = [
-        Col { name: "s", unit: "", data: &slips },
-        Col { name: "mu", unit: "", data: &mu },
-        Col { name: "F", unit: "N", data: &force },
-        Col { name: "v", unit: "m/s", data: &v },
-        Col { name: "omega", unit: "rad/s", data: &omega },
+        Col {
+            name: "s",
+            unit: "",
+            data: &slips,
+        },
+        Col {
+            name: "mu",
+            unit: "",
+            data: &mu,
+        },
+        Col {
+            name: "F",
+            unit: "N",
+            data: &force,
+        },
+        Col {
+            name: "v",
+            unit: "m/s",
+            data: &v,
+        },
+        Col {
+            name: "omega",
+            unit: "rad/s",
+            data: &omega,
+        },
     ];
     Ok(match format_of(m) {
         Format::Csv => csv(&cols),
@@ -193,8 +233,16 @@ fn sim(m: &ArgMatches) -> Result<String, CliError> {
     if m.get_flag("summary") {
         return Ok(summary_text(&r));
     }
-    let cols: Vec<Col<'_>> =
-        r.series.columns().iter().map(|c| Col { name: c.name, unit: c.unit, data: c.data }).collect();
+    let cols: Vec<Col<'_>> = r
+        .series
+        .columns()
+        .iter()
+        .map(|c| Col {
+            name: c.name,
+            unit: c.unit,
+            data: c.data,
+        })
+        .collect();
     Ok(match format_of(m) {
         Format::Csv => csv(&cols),
         Format::Json => {
@@ -237,22 +285,53 @@ fn summary_text(r: &Run) -> String {
     let s = Summary::of(r);
     let c = &r.setup.controller;
     let mut out = String::new();
-    let _ = writeln!(out, "run          {} ({} steps, {} rejected)", describe(&r.setup), r.steps, r.rejected);
-    let _ = writeln!(out, "peak |F|     {:.1} N at t = {:.5} s (|μ| up to {:.3})", s.peak_force.0, s.peak_force.1, s.peak_mu);
-    let _ = writeln!(out, "steady F     {:.1} N (mean over the last 20 %)", s.steady_force);
+    let _ = writeln!(
+        out,
+        "run          {} ({} steps, {} rejected)",
+        describe(&r.setup),
+        r.steps,
+        r.rejected
+    );
+    let _ = writeln!(
+        out,
+        "peak |F|     {:.1} N at t = {:.5} s (|μ| up to {:.3})",
+        s.peak_force.0, s.peak_force.1, s.peak_mu
+    );
+    let _ = writeln!(
+        out,
+        "steady F     {:.1} N (mean over the last 20 %)",
+        s.steady_force
+    );
     let _ = writeln!(out, "final slip   {:.5} (s_d = {})", s.final_slip, c.s_d);
-    let _ = writeln!(out, "final v, rω  {:.4} m/s, {:.4} m/s", s.final_v, s.final_omega * r.setup.wheel.r);
+    let _ = writeln!(
+        out,
+        "final v, rω  {:.4} m/s, {:.4} m/s",
+        s.final_v,
+        s.final_omega * r.setup.wheel.r
+    );
     let _ = writeln!(out, "distance     {:.4} m", s.distance);
     match s.reach_time {
         Some(t) => {
-            let _ = writeln!(out, "reaching     |S| in the layer at t = {t:.5} s (bound |S(0)|/η = {:.5} s)", s.reach_bound);
+            let _ = writeln!(
+                out,
+                "reaching     |S| in the layer at t = {t:.5} s (bound |S(0)|/η = {:.5} s)",
+                s.reach_bound
+            );
         }
         None if c.law.name() == "off" => {}
         None => {
-            let _ = writeln!(out, "reaching     S never reached the layer (bound |S(0)|/η = {:.5} s)", s.reach_bound);
+            let _ = writeln!(
+                out,
+                "reaching     S never reached the layer (bound |S(0)|/η = {:.5} s)",
+                s.reach_bound
+            );
         }
     }
-    let _ = writeln!(out, "torque ripple {:.1} N m peak to peak over the last 20 %", s.torque_ripple);
+    let _ = writeln!(
+        out,
+        "torque ripple {:.1} N m peak to peak over the last 20 %",
+        s.torque_ripple
+    );
     out
 }
 
@@ -262,7 +341,10 @@ fn paper(m: &ArgMatches) -> Result<String, CliError> {
     let rd = simulate(&dynamic)?;
     let (a, b) = (Summary::of(&rs), Summary::of(&rd));
     let mut out = String::new();
-    let _ = writeln!(out, "The paper's numerical example (Section 4), static vs dynamic friction\n");
+    let _ = writeln!(
+        out,
+        "The paper's numerical example (Section 4), static vs dynamic friction\n"
+    );
     let _ = writeln!(out, "static   (Fig. 4): {}", describe(&stat));
     let _ = writeln!(out, "dynamic  (Fig. 5): {}\n", describe(&dynamic));
     let _ = writeln!(out, "{:<34}{:>14}{:>14}", "", "static", "dynamic");
@@ -270,10 +352,28 @@ fn paper(m: &ArgMatches) -> Result<String, CliError> {
         let _ = writeln!(out, "{name:<34}{x:>14.digits$}{y:>14.digits$}");
     };
     row(&mut out, "peak |F| (N)", a.peak_force.0, b.peak_force.0, 1);
-    row(&mut out, "time of peak (s)", a.peak_force.1, b.peak_force.1, 5);
-    row(&mut out, "steady-state F, last 20 % (N)", a.steady_force, b.steady_force, 1);
+    row(
+        &mut out,
+        "time of peak (s)",
+        a.peak_force.1,
+        b.peak_force.1,
+        5,
+    );
+    row(
+        &mut out,
+        "steady-state F, last 20 % (N)",
+        a.steady_force,
+        b.steady_force,
+        1,
+    );
     row(&mut out, "final slip", a.final_slip, b.final_slip, 5);
-    row(&mut out, "distance travelled (m)", a.distance, b.distance, 4);
+    row(
+        &mut out,
+        "distance travelled (m)",
+        a.distance,
+        b.distance,
+        4,
+    );
     row(&mut out, "final v (m/s)", a.final_v, b.final_v, 4);
     let ratio = b.peak_force.0 / a.peak_force.0;
     let _ = writeln!(out);
@@ -290,18 +390,33 @@ fn paper(m: &ArgMatches) -> Result<String, CliError> {
         out,
         "distance: the dynamic wheel went {:.4} m {} than the static one (the paper: longer)",
         (b.distance - a.distance).abs(),
-        if b.distance > a.distance { "further" } else { "less far" }
+        if b.distance > a.distance {
+            "further"
+        } else {
+            "less far"
+        }
     );
     Ok(out)
 }
 
 fn presets_list() -> String {
     let mut out = String::new();
-    for group in [PresetGroup::Figure, PresetGroup::ParameterSet, PresetGroup::Surface] {
+    for group in [
+        PresetGroup::Figure,
+        PresetGroup::ParameterSet,
+        PresetGroup::Surface,
+    ] {
         let _ = writeln!(out, "{}:", group.label());
         for p in presets::all().iter().filter(|p| p.group == group) {
             let _ = writeln!(out, "  {:<10} {}", p.name, p.title);
-            let _ = writeln!(out, "             {}", p.provenance.split_whitespace().collect::<Vec<_>>().join(" "));
+            let _ = writeln!(
+                out,
+                "             {}",
+                p.provenance
+                    .split_whitespace()
+                    .collect::<Vec<_>>()
+                    .join(" ")
+            );
         }
         let _ = writeln!(out);
     }

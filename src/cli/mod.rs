@@ -26,12 +26,18 @@ pub struct CliError {
 impl CliError {
     /// Bad input (status 2).
     pub fn usage(message: impl Into<String>) -> Self {
-        Self { message: message.into(), code: 2 }
+        Self {
+            message: message.into(),
+            code: 2,
+        }
     }
 
     /// A run that failed (status 1).
     pub fn runtime(message: impl Into<String>) -> Self {
-        Self { message: message.into(), code: 1 }
+        Self {
+            message: message.into(),
+            code: 1,
+        }
     }
 }
 
@@ -59,10 +65,12 @@ where
 fn clap_error(e: &clap::Error) -> Result<Done, CliError> {
     use clap::error::ErrorKind;
     match e.kind() {
-        ErrorKind::DisplayHelp | ErrorKind::DisplayVersion => Ok(Done::Help(e.render().to_string())),
-        ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => {
-            Err(CliError::usage(format!("a subcommand is needed; try 'tirelab --help'")))
+        ErrorKind::DisplayHelp | ErrorKind::DisplayVersion => {
+            Ok(Done::Help(e.render().to_string()))
         }
+        ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => Err(CliError::usage(
+            "a subcommand is needed; try 'tirelab --help'",
+        )),
         _ => {
             let text = e.render().to_string();
             let first = text.lines().next().unwrap_or("invalid arguments");
@@ -72,7 +80,9 @@ fn clap_error(e: &clap::Error) -> Result<Done, CliError> {
                 .find_map(|l| l.trim().strip_prefix("tip: "))
                 .map(|t| format!(" ({t})"))
                 .unwrap_or_default();
-            Err(CliError::usage(format!("{first}{tip}; see 'tirelab --help'")))
+            Err(CliError::usage(format!(
+                "{first}{tip}; see 'tirelab --help'"
+            )))
         }
     }
 }

@@ -53,7 +53,8 @@ pub fn csv(cols: &[Col<'_>]) -> String {
 
 /// JSON: `{"meta": …, "units": {name: unit}, "columns": {name: [values]}}`.
 pub fn json(cols: &[Col<'_>], meta: &serde_json::Value) -> String {
-    let mut out = String::with_capacity(cols.iter().map(|c| c.data.len() * 12).sum::<usize>() + 256);
+    let mut out =
+        String::with_capacity(cols.iter().map(|c| c.data.len() * 12).sum::<usize>() + 256);
     out.push_str("{\n  \"meta\": ");
     out.push_str(&serde_json::to_string(meta).unwrap_or_else(|_| "null".into()));
     out.push_str(",\n  \"units\": {");
@@ -87,14 +88,30 @@ mod tests {
     fn csv_and_json_round_trip_numbers() {
         let a = [0.1, 1.0 / 3.0, -2.5e-300];
         let b = [1.0, f64::NAN, 3.0];
-        let cols = [Col { name: "a", unit: "m", data: &a }, Col { name: "b", unit: "", data: &b }];
+        let cols = [
+            Col {
+                name: "a",
+                unit: "m",
+                data: &a,
+            },
+            Col {
+                name: "b",
+                unit: "",
+                data: &b,
+            },
+        ];
         let text = csv(&cols);
         let lines: Vec<&str> = text.lines().collect();
         assert_eq!(lines[0], "a,b");
-        let back: f64 = lines[2].split(',').next().expect("cell").parse().expect("number");
+        let back: f64 = lines[2]
+            .split(',')
+            .next()
+            .expect("cell")
+            .parse()
+            .expect("number");
         assert_eq!(back.to_bits(), (1.0f64 / 3.0).to_bits());
-        let j: serde_json::Value = serde_json::from_str(&json(&cols, &serde_json::json!({"k": 1})))
-            .expect("valid JSON");
+        let j: serde_json::Value =
+            serde_json::from_str(&json(&cols, &serde_json::json!({"k": 1}))).expect("valid JSON");
         assert_eq!(j["columns"]["a"][2].as_f64(), Some(-2.5e-300));
         assert!(j["columns"]["b"][1].is_null());
         assert_eq!(j["units"]["a"], "m");

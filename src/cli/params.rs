@@ -13,7 +13,11 @@ pub const PARAMS_FILE_MAX: u64 = 1 << 20;
 
 fn spec_args<T>(specs: &'static [Spec<T>], heading: &'static str) -> impl Iterator<Item = Arg> {
     specs.iter().map(move |s| {
-        let unit = if s.unit.is_empty() { "–".to_string() } else { s.unit.replace(' ', "·") };
+        let unit = if s.unit.is_empty() {
+            "–".to_string()
+        } else {
+            s.unit.replace(' ', "·")
+        };
         Arg::new(s.key)
             .long(s.flag)
             .value_name(unit)
@@ -142,6 +146,13 @@ pub fn add_param_args(cmd: Command) -> Command {
             .help_heading("Scenario"),
     )
     .arg(
+        Arg::new("rig")
+            .long("rig")
+            .action(clap::ArgAction::SetTrue)
+            .help("Test rig: hold v and ω at their initial values; only the friction evolves")
+            .help_heading("Scenario"),
+    )
+    .arg(
         Arg::new("samples")
             .long("samples")
             .value_name("N")
@@ -164,14 +175,17 @@ pub fn setup_from(m: &ArgMatches) -> Result<Setup, CliError> {
     let mut setup = match m.get_one::<String>("preset") {
         Some(name) => presets::find(name).map(|p| p.setup()).ok_or_else(|| {
             let known: Vec<_> = presets::all().iter().map(|p| p.name).collect();
-            CliError::usage(format!("unknown preset '{name}' (known: {})", known.join(", ")))
+            CliError::usage(format!(
+                "unknown preset '{name}' (known: {})",
+                known.join(", ")
+            ))
         })?,
         None => Setup::default(),
     };
     if let Some(path) = m.get_one::<String>("params") {
         let text = read_limited(path)?;
-        setup = Setup::from_json_strict(&text)
-            .map_err(|e| CliError::usage(format!("{path}: {e}")))?;
+        setup =
+            Setup::from_json_strict(&text).map_err(|e| CliError::usage(format!("{path}: {e}")))?;
     }
     apply_specs(LuGre::SPECS, m, &mut setup.lugre);
     apply_specs(Pacejka::SPECS, m, &mut setup.pacejka);
@@ -183,7 +197,9 @@ pub fn setup_from(m: &ArgMatches) -> Result<Setup, CliError> {
         setup.lugre.kappa = match k.as_str() {
             "ss" => Kappa::SteadyState,
             other => Kappa::Constant(other.parse::<f64>().map_err(|_| {
-                CliError::usage(format!("--kappa takes a number (1/m) or 'ss', not '{other}'"))
+                CliError::usage(format!(
+                    "--kappa takes a number (1/m) or 'ss', not '{other}'"
+                ))
             })?),
         };
     }
@@ -223,10 +239,15 @@ pub fn setup_from(m: &ArgMatches) -> Result<Setup, CliError> {
     if let Some(&n) = m.get_one::<usize>("max-steps") {
         setup.scenario.max_steps = n;
     }
+    if m.get_flag("rig") {
+        setup.scenario.rig = true;
+    }
     if let Some(&n) = m.get_one::<usize>("samples") {
         setup.scenario.samples = n;
     }
-    setup.validate().map_err(|e| CliError::usage(e.to_string()))?;
+    setup
+        .validate()
+        .map_err(|e| CliError::usage(e.to_string()))?;
     Ok(setup)
 }
 
@@ -238,13 +259,16 @@ pub fn read_limited(path: &str) -> Result<String, CliError> {
 /// Read a text file of at most `limit` bytes, with one-sentence errors.
 pub fn read_limited_to(path: &str, limit: u64) -> Result<String, CliError> {
     use std::io::Read;
-    let file = std::fs::File::open(path).map_err(|e| CliError::usage(format!("cannot read {path}: {e}")))?;
+    let file = std::fs::File::open(path)
+        .map_err(|e| CliError::usage(format!("cannot read {path}: {e}")))?;
     let mut text = String::new();
     file.take(limit + 1)
         .read_to_string(&mut text)
         .map_err(|e| CliError::usage(format!("cannot read {path}: {e}")))?;
     if text.len() as u64 > limit {
-        return Err(CliError::usage(format!("{path} is larger than the {limit}-byte limit")));
+        return Err(CliError::usage(format!(
+            "{path} is larger than the {limit}-byte limit"
+        )));
     }
     Ok(text)
 }

@@ -57,14 +57,21 @@ mod tests {
 
     #[test]
     fn closed_form_limits() {
-        let p = LuGre { sigma0: 200.0, sigma2: 0.0, ..LuGre::default() };
+        let p = LuGre {
+            sigma0: 200.0,
+            sigma2: 0.0,
+            ..LuGre::default()
+        };
         let r = 0.25;
         // slip stiffness σ0 L / 2 when driving: μ ≈ (σ0 L / 2) s
         let omega = 80.0;
         let s = 1e-7;
         let v_r = s * r * omega;
         let slope = steady_mu(&p, v_r, omega, r) / s;
-        assert!((slope - p.sigma0 * p.patch_length / 2.0).abs() < 1e-3, "{slope}");
+        assert!(
+            (slope - p.sigma0 * p.patch_length / 2.0).abs() < 1e-3,
+            "{slope}"
+        );
         // locked wheel: sgn g + σ2 v_r
         let v_r = -20.0;
         let locked = steady_mu(&p, v_r, 0.0, r);

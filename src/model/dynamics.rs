@@ -113,7 +113,11 @@ impl DynamicModel {
         let bristle = self.bristle_damping(p);
         let (mut prev, mut sum_z, mut sum_d) = (0.0, 0.0, 0.0);
         for zi in z.iter_mut() {
-            *zi = if loss > 0.0 { (k.v_r + up * prev) / loss } else { 0.0 };
+            *zi = if loss > 0.0 {
+                (k.v_r + up * prev) / loss
+            } else {
+                0.0
+            };
             sum_z += *zi;
             if bristle {
                 sum_d += k.v_r - k.a * *zi;
@@ -137,7 +141,10 @@ mod tests {
 
     #[test]
     fn steady_states_agree_with_the_scalar_forms() {
-        let p = LuGre { cells: 40, ..LuGre::default() };
+        let p = LuGre {
+            cells: 40,
+            ..LuGre::default()
+        };
         let (r, omega) = (0.25, 70.0);
         for &v_r in &[-4.0, -0.2, 0.0, 0.5, 6.0] {
             let mut z1 = [0.0];

@@ -20,15 +20,45 @@ pub struct ParamError {
 
 impl ParamError {
     /// A new error for parameter `name` (`unit`) whose `value` breaks `rule`.
-    pub fn new(name: &'static str, unit: &'static str, rule: impl Into<String>, value: f64) -> Self {
-        Self { name, unit, rule: rule.into(), value }
+    pub fn new(
+        name: &'static str,
+        unit: &'static str,
+        rule: impl Into<String>,
+        value: f64,
+    ) -> Self {
+        Self {
+            name,
+            unit,
+            rule: rule.into(),
+            value,
+        }
+    }
+}
+
+/// A number as people write it: plain in the usual range, with an exponent when tiny or huge.
+pub fn number(x: f64) -> String {
+    let a = x.abs();
+    if a != 0.0 && a.is_finite() && !(1e-3..1e6).contains(&a) {
+        format!("{x:e}")
+    } else {
+        format!("{x}")
     }
 }
 
 impl fmt::Display for ParamError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let unit = if self.unit.is_empty() { String::new() } else { format!(" {}", self.unit) };
-        write!(f, "{} must {} (got {}{unit})", self.name, self.rule, self.value)
+        let unit = if self.unit.is_empty() {
+            String::new()
+        } else {
+            format!(" {}", self.unit)
+        };
+        write!(
+            f,
+            "{} must {} (got {}{unit})",
+            self.name,
+            self.rule,
+            number(self.value)
+        )
     }
 }
 
@@ -49,11 +79,21 @@ pub(crate) fn check_range(
         return Err(ParamError::new(name, unit, "be a finite number", value));
     }
     if below {
-        let rule = if open_lo { format!("be > {lo}") } else { format!("be ≥ {lo}") };
+        let lo = number(lo);
+        let rule = if open_lo {
+            format!("be > {lo}")
+        } else {
+            format!("be ≥ {lo}")
+        };
         return Err(ParamError::new(name, unit, rule, value));
     }
     if above {
-        let rule = if open_hi { format!("be < {hi}") } else { format!("be ≤ {hi}") };
+        let hi = number(hi);
+        let rule = if open_hi {
+            format!("be < {hi}")
+        } else {
+            format!("be ≤ {hi}")
+        };
         return Err(ParamError::new(name, unit, rule, value));
     }
     Ok(())
@@ -73,5 +113,7 @@ mod tests {
         let e = check_range("s_d", "", 1.0, (0.0, true), (1.0, true)).expect_err("s_d = 1");
         assert_eq!(e.to_string(), "s_d must be < 1 (got 1)");
         assert!(check_range("x", "", 0.5, (0.0, false), (1.0, false)).is_ok());
+        let e = check_range("dt", "s", 1e-9, (1e-8, false), (1.0, false)).expect_err("tiny dt");
+        assert_eq!(e.to_string(), "dt must be ≥ 1e-8 (got 1e-9 s)");
     }
 }

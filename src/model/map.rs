@@ -59,7 +59,10 @@ impl Curve {
             }
         }
         let h = 1.0 / PEAK_GRID as f64;
-        let (mut lo, mut hi) = ((best_i as f64 - 1.0).max(0.0) * h, ((best_i + 1) as f64 * h).min(1.0));
+        let (mut lo, mut hi) = (
+            (best_i as f64 - 1.0).max(0.0) * h,
+            ((best_i + 1) as f64 * h).min(1.0),
+        );
         let ratio = (5f64.sqrt() - 1.0) / 2.0;
         let (mut a, mut b) = (hi - ratio * (hi - lo), lo + ratio * (hi - lo));
         let (mut fa, mut fb) = (f(a), f(b));
@@ -77,9 +80,10 @@ impl Curve {
             }
         }
         let s = 0.5 * (lo + hi);
-        let (s, _) = [(s, f(s)), (best_i as f64 * h, best)]
-            .into_iter()
-            .fold((0.0, f64::NEG_INFINITY), |acc, c| if c.1 > acc.1 { c } else { acc });
+        let (s, _) = [(s, f(s)), (best_i as f64 * h, best)].into_iter().fold(
+            (0.0, f64::NEG_INFINITY),
+            |acc, c| if c.1 > acc.1 { c } else { acc },
+        );
         (s, self.mu(tire, s))
     }
 }
@@ -87,7 +91,12 @@ impl Curve {
 /// An even grid of `points` slips on `[0, s_max]` (`points ≥ 2`).
 pub fn even_grid(points: usize, s_max: f64) -> Result<Vec<f64>, ParamError> {
     if !(2..=POINTS_MAX).contains(&points) {
-        return Err(ParamError::new("points", "", format!("lie in [2, {POINTS_MAX}]"), points as f64));
+        return Err(ParamError::new(
+            "points",
+            "",
+            format!("lie in [2, {POINTS_MAX}]"),
+            points as f64,
+        ));
     }
     check_range("s_max", "", s_max, open(0.0), closed(1.0))?;
     let n = (points - 1) as f64;
@@ -97,9 +106,16 @@ pub fn even_grid(points: usize, s_max: f64) -> Result<Vec<f64>, ParamError> {
 /// Check given slips: finite, in `[0, 1]`, at most [`POINTS_MAX`] of them.
 pub fn check_slips(slips: &[f64]) -> Result<(), ParamError> {
     if slips.is_empty() || slips.len() > POINTS_MAX {
-        return Err(ParamError::new("s", "", format!("hold 1 to {POINTS_MAX} slips"), slips.len() as f64));
+        return Err(ParamError::new(
+            "s",
+            "",
+            format!("hold 1 to {POINTS_MAX} slips"),
+            slips.len() as f64,
+        ));
     }
-    slips.iter().try_for_each(|&s| check_range("s", "", s, closed(0.0), closed(1.0)))
+    slips
+        .iter()
+        .try_for_each(|&s| check_range("s", "", s, closed(0.0), closed(1.0)))
 }
 
 #[cfg(test)]

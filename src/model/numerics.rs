@@ -74,7 +74,9 @@ mod tests {
 
     #[test]
     fn phi_functions_match_their_series_and_limits() {
-        for &x in &[0.0, 1e-12, 1e-8, 1e-4, 5e-3, 0.0101, 0.1, 0.5, 0.999, 1.0, 1.001, 3.0] {
+        for &x in &[
+            0.0, 1e-12, 1e-8, 1e-4, 5e-3, 0.0101, 0.1, 0.5, 0.999, 1.0, 1.001, 3.0,
+        ] {
             let (p1, p2) = (phi1(x), phi2(x));
             assert!((p1 - series(x, 1)).abs() <= 4e-16, "phi1({x}) = {p1}");
             assert!((p2 - series(x, 2)).abs() <= 4e-16, "phi2({x}) = {p2}");

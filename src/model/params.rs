@@ -42,18 +42,13 @@ impl Damping {
 }
 
 /// The trailing-edge coefficient κ of the average lumped model.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub enum Kappa {
     /// A constant κ (1/m); `κ L ≈ 1.2–1.5` is the usual choice.
     Constant(f64),
     /// `κ_ss(v_r, ω)`, matched so that the steady state equals the distributed closed form (12).
+    #[default]
     SteadyState,
-}
-
-impl Default for Kappa {
-    fn default() -> Self {
-        Self::SteadyState
-    }
 }
 
 impl Serialize for Kappa {
@@ -127,19 +122,19 @@ impl Default for LuGre {
 impl LuGre {
     /// The default (reconstructed CDC 1999 Table 1) as a constant.
     pub const DEFAULT_CONST: Self = Self {
-            sigma0: 40.0,
-            sigma1: 4.9487,
-            sigma2: 0.0018,
-            mu_c: 0.5,
-            mu_s: 0.9,
-            v_s: 12.5,
-            stribeck_exponent: 0.5,
-            theta: 1.0,
-            patch_length: 0.25,
-            damping: Damping::Partial,
-            kappa: Kappa::SteadyState,
-            cells: 50,
-        };
+        sigma0: 40.0,
+        sigma1: 4.9487,
+        sigma2: 0.0018,
+        mu_c: 0.5,
+        mu_s: 0.9,
+        v_s: 12.5,
+        stribeck_exponent: 0.5,
+        theta: 1.0,
+        patch_length: 0.25,
+        damping: Damping::Partial,
+        kappa: Kappa::SteadyState,
+        cells: 50,
+    };
 
     /// The scalar parameters.
     pub const SPECS: &'static [Spec<Self>] = &[
@@ -339,17 +334,41 @@ impl Default for Pacejka {
 
 impl Pacejka {
     /// Dry tarmac.
-    pub const DRY: Self = Self { b: 10.0, c: 1.9, d: 1.0, e: 0.97 };
+    pub const DRY: Self = Self {
+        b: 10.0,
+        c: 1.9,
+        d: 1.0,
+        e: 0.97,
+    };
     /// Wet tarmac.
-    pub const WET: Self = Self { b: 12.0, c: 2.3, d: 0.82, e: 1.0 };
+    pub const WET: Self = Self {
+        b: 12.0,
+        c: 2.3,
+        d: 0.82,
+        e: 1.0,
+    };
     /// Snow.
-    pub const SNOW: Self = Self { b: 5.0, c: 2.0, d: 0.3, e: 1.0 };
+    pub const SNOW: Self = Self {
+        b: 5.0,
+        c: 2.0,
+        d: 0.3,
+        e: 1.0,
+    };
     /// Ice.
-    pub const ICE: Self = Self { b: 4.0, c: 2.0, d: 0.1, e: 1.0 };
+    pub const ICE: Self = Self {
+        b: 4.0,
+        c: 2.0,
+        d: 0.1,
+        e: 1.0,
+    };
 
     /// The four surface sets with their names.
-    pub const SURFACES: [(&'static str, Self); 4] =
-        [("dry", Self::DRY), ("wet", Self::WET), ("snow", Self::SNOW), ("ice", Self::ICE)];
+    pub const SURFACES: [(&'static str, Self); 4] = [
+        ("dry", Self::DRY),
+        ("wet", Self::WET),
+        ("snow", Self::SNOW),
+        ("ice", Self::ICE),
+    ];
 
     /// The scalar parameters.
     pub const SPECS: &'static [Spec<Self>] = &[
@@ -438,7 +457,11 @@ impl Default for Burckhardt {
 
 impl Burckhardt {
     /// Burckhardt's dry asphalt.
-    pub const DRY_ASPHALT: Self = Self { c1: 1.2801, c2: 23.99, c3: 0.52 };
+    pub const DRY_ASPHALT: Self = Self {
+        c1: 1.2801,
+        c2: 23.99,
+        c3: 0.52,
+    };
 
     /// The scalar parameters.
     pub const SPECS: &'static [Spec<Self>] = &[
@@ -507,7 +530,11 @@ pub struct Wheel {
 
 impl Default for Wheel {
     fn default() -> Self {
-        Self { m: 500.0, j: 0.2344, r: 0.25 }
+        Self {
+            m: 500.0,
+            j: 0.2344,
+            r: 0.25,
+        }
     }
 }
 
@@ -578,11 +605,17 @@ mod tests {
     fn defaults_are_valid_and_slider_ranges_lie_in_the_valid_box() {
         LuGre::default().validate().expect("LuGre default");
         Pacejka::default().validate().expect("Pacejka default");
-        Burckhardt::default().validate().expect("Burckhardt default");
+        Burckhardt::default()
+            .validate()
+            .expect("Burckhardt default");
         Wheel::default().validate().expect("Wheel default");
         fn slider_ok<T>(specs: &[Spec<T>]) {
             for s in specs {
-                assert!(s.is_valid(s.slider.0) && s.is_valid(s.slider.1), "{}", s.key);
+                assert!(
+                    s.is_valid(s.slider.0) && s.is_valid(s.slider.1),
+                    "{}",
+                    s.key
+                );
                 assert!(s.slider.0 < s.slider.1, "{}", s.key);
                 assert!(!s.log || s.slider.0 > 0.0, "{}", s.key);
             }
@@ -595,17 +628,33 @@ mod tests {
 
     #[test]
     fn cross_rules_are_checked() {
-        let p = LuGre { mu_c: 1.0, mu_s: 0.9, ..LuGre::default() };
+        let p = LuGre {
+            mu_c: 1.0,
+            mu_s: 0.9,
+            ..LuGre::default()
+        };
         assert_eq!(
             p.validate().expect_err("mu_c > mu_s").to_string(),
             "mu_c must be ≤ mu_s = 0.9 (got 1)"
         );
-        let p = LuGre { cells: 0, ..LuGre::default() };
+        let p = LuGre {
+            cells: 0,
+            ..LuGre::default()
+        };
         assert!(p.validate().is_err());
-        let p = LuGre { kappa: Kappa::Constant(-1.0), ..LuGre::default() };
+        let p = LuGre {
+            kappa: Kappa::Constant(-1.0),
+            ..LuGre::default()
+        };
         assert!(p.validate().is_err());
-        let p = Wheel { m: -500.0, ..Wheel::default() };
-        assert_eq!(p.validate().expect_err("m < 0").to_string(), "m must be > 0 (got -500 kg)");
+        let p = Wheel {
+            m: -500.0,
+            ..Wheel::default()
+        };
+        assert_eq!(
+            p.validate().expect_err("m < 0").to_string(),
+            "m must be > 0 (got -500 kg)"
+        );
     }
 
     #[test]
@@ -620,6 +669,12 @@ mod tests {
     #[test]
     fn missing_fields_take_their_defaults() {
         let p: LuGre = serde_json::from_str(r#"{"sigma0": 200}"#).expect("partial JSON");
-        assert_eq!(p, LuGre { sigma0: 200.0, ..LuGre::default() });
+        assert_eq!(
+            p,
+            LuGre {
+                sigma0: 200.0,
+                ..LuGre::default()
+            }
+        );
     }
 }

@@ -103,7 +103,10 @@ mod tests {
             for &s in &[0.0, 0.1, 0.5, 0.999, 1.0] {
                 let (v, omega) = operating_point(mode, 20.0, s, 0.3);
                 let back = signed_slip(v, omega, 0.3);
-                assert!((back - mode.sign() * s).abs() < 1e-14, "{mode:?} {s} → {back}");
+                assert!(
+                    (back - mode.sign() * s).abs() < 1e-14,
+                    "{mode:?} {s} → {back}"
+                );
                 assert!((v.max(0.3 * omega) - 20.0).abs() < 1e-12);
             }
         }

@@ -40,8 +40,14 @@ pub enum StaticMap {
 
 impl StaticMap {
     /// All maps, in menu order.
-    pub const ALL: [Self; 6] =
-        [Self::Pacejka, Self::Burckhardt, Self::Lumped, Self::Kappa, Self::Distributed, Self::Cells];
+    pub const ALL: [Self; 6] = [
+        Self::Pacejka,
+        Self::Burckhardt,
+        Self::Lumped,
+        Self::Kappa,
+        Self::Distributed,
+        Self::Cells,
+    ];
 
     /// The name used on the command line and in JSON.
     pub fn name(self) -> &'static str {

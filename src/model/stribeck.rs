@@ -29,7 +29,10 @@ mod tests {
 
     #[test]
     fn g_runs_from_mu_s_to_mu_c_scaled_by_theta() {
-        let p = LuGre { theta: 0.6, ..LuGre::default() };
+        let p = LuGre {
+            theta: 0.6,
+            ..LuGre::default()
+        };
         assert!((g(&p, 0.0) - 0.6 * 0.9).abs() < 1e-15);
         assert!((g(&p, 1e12) - 0.6 * 0.5).abs() < 1e-6);
         // at v_r = v_s the decay is exactly e^(−1)
@@ -37,7 +40,10 @@ mod tests {
         assert!((g(&p, 12.5) - at_vs).abs() < 1e-15);
         assert!((g(&p, -12.5) - at_vs).abs() < 1e-15);
         // classic LuGre exponent
-        let p2 = LuGre { stribeck_exponent: 2.0, ..LuGre::default() };
+        let p2 = LuGre {
+            stribeck_exponent: 2.0,
+            ..LuGre::default()
+        };
         assert!((g(&p2, 25.0) - (0.5 + 0.4 * (-4.0f64).exp())).abs() < 1e-15);
     }
 }

@@ -37,30 +37,53 @@ const FILL: f32 = -1.0;
 impl Mesh {
     /// An empty mesh around `origin`.
     pub fn new(origin: [f64; 2]) -> Self {
-        Self { origin, vertices: Vec::new() }
+        Self {
+            origin,
+            vertices: Vec::new(),
+        }
     }
 
     fn local(&self, p: [f64; 2]) -> [f32; 2] {
-        [(p[0] - self.origin[0]) as f32, (p[1] - self.origin[1]) as f32]
+        [
+            (p[0] - self.origin[0]) as f32,
+            (p[1] - self.origin[1]) as f32,
+        ]
     }
 
     /// A straight stroke from `a` to `b`, `width` points wide, with square caps.
     pub fn line(&mut self, a: [f64; 2], b: [f64; 2], width: f32, color: [u8; 4]) {
         let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
         let len = dx.hypot(dy);
-        if !(len > 0.0) || !len.is_finite() {
+        if !len.is_finite() || len <= 0.0 {
             return;
         }
         let n = [(-dy / len) as f32, (dx / len) as f32];
         let (pa, pb) = (self.local(a), self.local(b));
         let hw = 0.5 * width;
-        let v = |pos, side: f32| Vertex { pos, normal: n, extrude: [side, hw], color };
-        let quad = [v(pa, -1.0), v(pa, 1.0), v(pb, 1.0), v(pa, -1.0), v(pb, 1.0), v(pb, -1.0)];
+        let v = |pos, side: f32| Vertex {
+            pos,
+            normal: n,
+            extrude: [side, hw],
+            color,
+        };
+        let quad = [
+            v(pa, -1.0),
+            v(pa, 1.0),
+            v(pb, 1.0),
+            v(pa, -1.0),
+            v(pb, 1.0),
+            v(pb, -1.0),
+        ];
         self.vertices.extend_from_slice(&quad);
     }
 
     /// A polyline through `points`.
-    pub fn polyline(&mut self, points: impl IntoIterator<Item = [f64; 2]>, width: f32, color: [u8; 4]) {
+    pub fn polyline(
+        &mut self,
+        points: impl IntoIterator<Item = [f64; 2]>,
+        width: f32,
+        color: [u8; 4],
+    ) {
         let mut prev: Option<[f64; 2]> = None;
         for p in points {
             if let Some(q) = prev {
@@ -71,7 +94,14 @@ impl Mesh {
     }
 
     /// A circle outline of radius `radius` (m) around `centre`, as `segments` strokes.
-    pub fn circle(&mut self, centre: [f64; 2], radius: f64, segments: usize, width: f32, color: [u8; 4]) {
+    pub fn circle(
+        &mut self,
+        centre: [f64; 2],
+        radius: f64,
+        segments: usize,
+        width: f32,
+        color: [u8; 4],
+    ) {
         let pts = (0..=segments).map(|i| {
             let a = std::f64::consts::TAU * i as f64 / segments as f64;
             [centre[0] + radius * a.cos(), centre[1] + radius * a.sin()]
@@ -82,22 +112,34 @@ impl Mesh {
     /// A filled disc (a triangle fan of `segments` triangles).
     pub fn disc(&mut self, centre: [f64; 2], radius: f64, segments: usize, color: [u8; 4]) {
         let c = self.local(centre);
-        let fill = |pos| Vertex { pos, normal: [0.0; 2], extrude: [0.0, FILL], color };
+        let fill = |pos| Vertex {
+            pos,
+            normal: [0.0; 2],
+            extrude: [0.0, FILL],
+            color,
+        };
         for i in 0..segments {
             let a0 = std::f64::consts::TAU * i as f64 / segments as f64;
             let a1 = std::f64::consts::TAU * (i + 1) as f64 / segments as f64;
             let p0 = self.local([centre[0] + radius * a0.cos(), centre[1] + radius * a0.sin()]);
             let p1 = self.local([centre[0] + radius * a1.cos(), centre[1] + radius * a1.sin()]);
-            self.vertices.extend_from_slice(&[fill(c), fill(p0), fill(p1)]);
+            self.vertices
+                .extend_from_slice(&[fill(c), fill(p0), fill(p1)]);
         }
     }
 
     /// A filled axis-aligned rectangle.
     pub fn rect(&mut self, min: [f64; 2], max: [f64; 2], color: [u8; 4]) {
-        let fill = |pos| Vertex { pos, normal: [0.0; 2], extrude: [0.0, FILL], color };
+        let fill = |pos| Vertex {
+            pos,
+            normal: [0.0; 2],
+            extrude: [0.0, FILL],
+            color,
+        };
         let (a, b) = (self.local(min), self.local(max));
         let (c, d) = ([b[0], a[1]], [a[0], b[1]]);
-        self.vertices.extend_from_slice(&[fill(a), fill(c), fill(b), fill(a), fill(b), fill(d)]);
+        self.vertices
+            .extend_from_slice(&[fill(a), fill(c), fill(b), fill(a), fill(b), fill(d)]);
     }
 }
 

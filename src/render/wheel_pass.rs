@@ -99,11 +99,15 @@ impl WheelPipeline {
             multiview_mask: None,
             cache: None,
         });
-        render_state.renderer.write().callback_resources.insert(Self {
-            pipeline,
-            layout,
-            slots: HashMap::new(),
-        });
+        render_state
+            .renderer
+            .write()
+            .callback_resources
+            .insert(Self {
+                pipeline,
+                layout,
+                slots: HashMap::new(),
+            });
     }
 
     fn slot(&mut self, device: &wgpu::Device, id: u64, needed: usize) -> &mut Slot {
@@ -117,7 +121,10 @@ impl WheelPipeline {
             let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
                 label: Some("tirelab wheel bind group"),
                 layout,
-                entries: &[wgpu::BindGroupEntry { binding: 0, resource: uniforms.as_entire_binding() }],
+                entries: &[wgpu::BindGroupEntry {
+                    binding: 0,
+                    resource: uniforms.as_entire_binding(),
+                }],
             });
             let vertices = device.create_buffer(&wgpu::BufferDescriptor {
                 label: Some("tirelab wheel vertices"),
@@ -125,9 +132,18 @@ impl WheelPipeline {
                 usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
                 mapped_at_creation: false,
             });
-            Slot { uniforms, bind_group, vertices, capacity, count: 0 }
+            Slot {
+                uniforms,
+                bind_group,
+                vertices,
+                capacity,
+                count: 0,
+            }
         };
-        let slot = self.slots.entry(id).or_insert_with(|| fresh(needed.next_power_of_two().max(1024)));
+        let slot = self
+            .slots
+            .entry(id)
+            .or_insert_with(|| fresh(needed.next_power_of_two().max(1024)));
         if slot.capacity < needed {
             *slot = fresh(needed.next_power_of_two());
         }
@@ -173,7 +189,9 @@ impl CallbackTrait for WheelCallback {
         _encoder: &mut wgpu::CommandEncoder,
         resources: &mut CallbackResources,
     ) -> Vec<wgpu::CommandBuffer> {
-        let Some(pipe) = resources.get_mut::<WheelPipeline>() else { return Vec::new() };
+        let Some(pipe) = resources.get_mut::<WheelPipeline>() else {
+            return Vec::new();
+        };
         let ppp = screen.pixels_per_point;
         let px_per_m = (self.camera.points_per_m * f64::from(ppp)) as f32;
         let origin_pt = [
@@ -183,10 +201,16 @@ impl CallbackTrait for WheelCallback {
                 - (self.mesh.origin[1] - self.camera.world_min[1]) * self.camera.points_per_m,
         ];
         let uniforms = Uniforms {
-            origin_px: [(origin_pt[0] * f64::from(ppp)) as f32, (origin_pt[1] * f64::from(ppp)) as f32],
+            origin_px: [
+                (origin_pt[0] * f64::from(ppp)) as f32,
+                (origin_pt[1] * f64::from(ppp)) as f32,
+            ],
             px_per_m,
             pixels_per_point: ppp,
-            screen_px: [screen.size_in_pixels[0] as f32, screen.size_in_pixels[1] as f32],
+            screen_px: [
+                screen.size_in_pixels[0] as f32,
+                screen.size_in_pixels[1] as f32,
+            ],
             pad: [0.0; 2],
         };
         let slot = pipe.slot(device, self.id, self.mesh.vertices.len());
@@ -204,8 +228,12 @@ impl CallbackTrait for WheelCallback {
         render_pass: &mut wgpu::RenderPass<'static>,
         resources: &CallbackResources,
     ) {
-        let Some(pipe) = resources.get::<WheelPipeline>() else { return };
-        let Some(slot) = pipe.slots.get(&self.id) else { return };
+        let Some(pipe) = resources.get::<WheelPipeline>() else {
+            return;
+        };
+        let Some(slot) = pipe.slots.get(&self.id) else {
+            return;
+        };
         if slot.count == 0 {
             return;
         }

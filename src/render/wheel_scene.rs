@@ -51,9 +51,16 @@ pub struct Layout {
 }
 
 /// Build the mesh for `lanes` at time `t` in a rectangle of `size` points.
-pub fn build(lanes: &[Lane<'_>], t: f64, r: f64, size: [f64; 2], palette: &Palette) -> (Mesh, Layout) {
+pub fn build(
+    lanes: &[Lane<'_>],
+    t: f64,
+    r: f64,
+    size: [f64; 2],
+    palette: &Palette,
+) -> (Mesh, Layout) {
     let mut layout = Layout::default();
-    if lanes.is_empty() || !(size[0] > 0.0 && size[1] > 0.0) || !(r > 0.0) {
+    let drawable = size[0] > 0.0 && size[1] > 0.0 && r > 0.0;
+    if lanes.is_empty() || !drawable {
         return (Mesh::default(), layout);
     }
     let lane_h = LANE_HEIGHT_RADII * r;
@@ -71,12 +78,19 @@ pub fn build(lanes: &[Lane<'_>], t: f64, r: f64, size: [f64; 2], palette: &Palet
     let mut width = full.min(VIEW_WIDTH_MAX).max(world_h * aspect.min(1.0));
     width = width.max(VIEW_WIDTH_MIN);
     let lead = x_now.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-    let x_min = if full <= width { -margin } else { (lead + margin - width).max(-margin) };
+    let x_min = if full <= width {
+        -margin
+    } else {
+        (lead + margin - width).max(-margin)
+    };
     let points_per_m = (size[0] / width).min(size[1] / world_h);
     // centre vertically when the road is the limiting dimension
     let used_h = size[1] / points_per_m;
     let y_min = -0.5 * (used_h - world_h) - 0.35 * r;
-    let camera = Camera { world_min: [x_min, y_min], points_per_m };
+    let camera = Camera {
+        world_min: [x_min, y_min],
+        points_per_m,
+    };
     layout.camera = Some(camera);
     let x_max = x_min + size[0] / points_per_m;
 
@@ -101,7 +115,10 @@ pub fn build(lanes: &[Lane<'_>], t: f64, r: f64, size: [f64; 2], palette: &Palet
         // the rim point's trace up to t
         let n = s.t.partition_point(|&ti| ti <= t).max(1).min(s.len());
         let stride = n.div_ceil(TRACE_POINTS_MAX).max(1);
-        let trace = (0..n).step_by(stride).chain(std::iter::once(n - 1)).map(|i| [s.x_p[i], y0 + s.y_p[i]]);
+        let trace = (0..n)
+            .step_by(stride)
+            .chain(std::iter::once(n - 1))
+            .map(|i| [s.x_p[i], y0 + s.y_p[i]]);
         mesh.polyline(trace, 1.5, lane.color);
         // the wheel now
         let x = s.at(&s.x, t);
@@ -110,8 +127,12 @@ pub fn build(lanes: &[Lane<'_>], t: f64, r: f64, size: [f64; 2], palette: &Palet
         mesh.disc(centre, r, CIRCLE_SEGMENTS, palette.tire);
         mesh.disc(centre, 0.78 * r, CIRCLE_SEGMENTS, palette.rim);
         for k in 0..SPOKES {
-            let a = -std::f64::consts::FRAC_PI_2 - phi + std::f64::consts::TAU * k as f64 / SPOKES as f64;
-            let tip = [centre[0] + 0.78 * r * a.cos(), centre[1] + 0.78 * r * a.sin()];
+            let a = -std::f64::consts::FRAC_PI_2 - phi
+                + std::f64::consts::TAU * k as f64 / SPOKES as f64;
+            let tip = [
+                centre[0] + 0.78 * r * a.cos(),
+                centre[1] + 0.78 * r * a.sin(),
+            ];
             mesh.line(centre, tip, 2.0, palette.spokes);
         }
         mesh.circle(centre, r, CIRCLE_SEGMENTS, 1.5, palette.spokes);
@@ -136,15 +157,36 @@ mod tests {
         let phi: Vec<f64> = x.iter().map(|x| x / r).collect();
         let x_p = x.iter().zip(&phi).map(|(x, p)| x - r * p.sin()).collect();
         let y_p = phi.iter().map(|p| r - r * p.cos()).collect();
-        Series { t, x, phi, x_p, y_p, ..Series::default() }
+        Series {
+            t,
+            x,
+            phi,
+            x_p,
+            y_p,
+            ..Series::default()
+        }
     }
 
     #[test]
     fn the_whole_run_fits_and_the_wheel_sits_on_its_ground() {
         let r = 0.25;
         let s = rolling(r);
-        let palette = Palette { ground: [1; 4], tire: [2; 4], rim: [3; 4], spokes: [4; 4] };
-        let lanes = [Lane { series: &s, color: [9; 4] }, Lane { series: &s, color: [8; 4] }];
+        let palette = Palette {
+            ground: [1; 4],
+            tire: [2; 4],
+            rim: [3; 4],
+            spokes: [4; 4],
+        };
+        let lanes = [
+            Lane {
+                series: &s,
+                color: [9; 4],
+            },
+            Lane {
+                series: &s,
+                color: [8; 4],
+            },
+        ];
         let (mesh, layout) = build(&lanes, 0.3, r, [800.0, 400.0], &palette);
         assert!(!mesh.vertices.is_empty());
         let cam = layout.camera.expect("camera");

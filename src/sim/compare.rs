@@ -31,5 +31,8 @@ pub struct Comparison {
 /// Run both variants of `setup`.
 pub fn compare(setup: &Setup) -> Result<Comparison, SimError> {
     let (a, b) = pair(setup);
-    Ok(Comparison { fixed: run(&a)?, dynamic: run(&b)? })
+    Ok(Comparison {
+        fixed: run(&a)?,
+        dynamic: run(&b)?,
+    })
 }

@@ -60,7 +60,11 @@ impl Estimate {
 
     /// Parse a command-line / JSON name.
     pub fn from_name(name: &str) -> Option<Self> {
-        if name == "plant" { Some(Self::Plant) } else { StaticMap::from_name(name).map(Self::Map) }
+        if name == "plant" {
+            Some(Self::Plant)
+        } else {
+            StaticMap::from_name(name).map(Self::Map)
+        }
     }
 }
 
@@ -275,7 +279,10 @@ mod tests {
     #[test]
     fn law_gives_the_reaching_condition_21() {
         let wheel = Wheel::default();
-        let c = Controller { law: Law::Sgn, ..Controller::default() };
+        let c = Controller {
+            law: Law::Sgn,
+            ..Controller::default()
+        };
         for mode in Mode::ALL {
             let (dsv, dsw) = c.sliding_gradient(mode, &wheel);
             for &(v, omega, f) in &[(10.0, 30.0, 2000.0), (10.0, 50.0, -3000.0), (3.0, 9.0, 0.0)] {
@@ -285,7 +292,10 @@ mod tests {
                 let omega_dot = (u - wheel.r * f) / wheel.j;
                 let s_dot = dsv * v_dot + dsw * omega_dot;
                 let expected = -c.eta(mode, &wheel) * crate::model::numerics::sgn(s);
-                assert!((s_dot - expected).abs() < 1e-9 * expected.abs().max(1.0), "{mode:?}");
+                assert!(
+                    (s_dot - expected).abs() < 1e-9 * expected.abs().max(1.0),
+                    "{mode:?}"
+                );
             }
         }
     }

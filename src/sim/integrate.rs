@@ -40,7 +40,11 @@ pub struct Ros2 {
 impl Ros2 {
     /// Workspace for `n` states.
     pub fn new(n: usize) -> Self {
-        Self { k1: vec![0.0; n], k2: vec![0.0; n], y1: vec![0.0; n] }
+        Self {
+            k1: vec![0.0; n],
+            k2: vec![0.0; n],
+            y1: vec![0.0; n],
+        }
     }
 
     /// One step of size `h` from `y` with `f0 = f(y)`: writes `y_{n+1}` into `y_new` and returns
@@ -111,18 +115,32 @@ impl Inverse2 {
     /// degrades gracefully towards the explicit Heun step instead of producing NaN).
     pub fn new(a: [[f64; 2]; 2]) -> Self {
         let det = a[0][0] * a[1][1] - a[0][1] * a[1][0];
-        let scale = a[0][0].abs().max(a[1][1].abs()).max(a[0][1].abs()).max(a[1][0].abs());
+        let scale = a[0][0]
+            .abs()
+            .max(a[1][1].abs())
+            .max(a[0][1].abs())
+            .max(a[1][0].abs());
         if !det.is_finite() || det.abs() <= f64::EPSILON * scale * scale || scale == 0.0 {
-            return Self { m: [[1.0, 0.0], [0.0, 1.0]] };
+            return Self {
+                m: [[1.0, 0.0], [0.0, 1.0]],
+            };
         }
         let inv = 1.0 / det;
-        Self { m: [[a[1][1] * inv, -a[0][1] * inv], [-a[1][0] * inv, a[0][0] * inv]] }
+        Self {
+            m: [
+                [a[1][1] * inv, -a[0][1] * inv],
+                [-a[1][0] * inv, a[0][0] * inv],
+            ],
+        }
     }
 
     /// `A⁻¹ b`.
     #[inline]
     pub fn apply(&self, b: [f64; 2]) -> [f64; 2] {
-        [self.m[0][0] * b[0] + self.m[0][1] * b[1], self.m[1][0] * b[0] + self.m[1][1] * b[1]]
+        [
+            self.m[0][0] * b[0] + self.m[0][1] * b[1],
+            self.m[1][0] * b[0] + self.m[1][1] * b[1],
+        ]
     }
 }
 
@@ -147,8 +165,10 @@ mod tests {
         }
         fn factor(&mut self, _y: &[f64], c: f64) {
             let j = self.j;
-            self.inv =
-                Inverse2::new([[1.0 - c * j[0][0], -c * j[0][1]], [-c * j[1][0], 1.0 - c * j[1][1]]]);
+            self.inv = Inverse2::new([
+                [1.0 - c * j[0][0], -c * j[0][1]],
+                [-c * j[1][0], 1.0 - c * j[1][1]],
+            ]);
         }
         fn solve(&mut self, b: &mut [f64]) {
             let x = self.inv.apply([b[0], b[1]]);
@@ -178,7 +198,11 @@ mod tests {
         let a = [[-1.0, 0.0], [0.0, -1e4]];
         // exact J: stiff mode damped at any step; slow mode second order
         for j in [a, [[-1.3, 0.0], [0.0, -1.2e4]]] {
-            let mut sys = Linear { a, j, inv: Inverse2::new(j) };
+            let mut sys = Linear {
+                a,
+                j,
+                inv: Inverse2::new(j),
+            };
             let e1 = (integrate(&mut sys, 0.01, 1.0)[0] - exact(1.0)[0]).abs();
             let e2 = (integrate(&mut sys, 0.005, 1.0)[0] - exact(1.0)[0]).abs();
             let order = (e1 / e2).log2();
@@ -191,14 +215,21 @@ mod tests {
     #[test]
     fn with_zero_jacobian_it_is_heun() {
         let a = [[-1.0, 0.5], [0.0, -2.0]];
-        let mut sys = Linear { a, j: [[0.0; 2]; 2], inv: Inverse2::new([[1.0, 0.0], [0.0, 1.0]]) };
+        let mut sys = Linear {
+            a,
+            j: [[0.0; 2]; 2],
+            inv: Inverse2::new([[1.0, 0.0], [0.0, 1.0]]),
+        };
         let h = 0.1;
         let y = integrate(&mut sys, h, h);
         // Heun: y + h/2 (f(y) + f(y + h f(y)))
         let f = |y: [f64; 2]| [a[0][0] * y[0] + a[0][1] * y[1], a[1][1] * y[1]];
         let f0 = f([1.0, 1.0]);
         let f1 = f([1.0 + h * f0[0], 1.0 + h * f0[1]]);
-        let heun = [1.0 + h / 2.0 * (f0[0] + f1[0]), 1.0 + h / 2.0 * (f0[1] + f1[1])];
+        let heun = [
+            1.0 + h / 2.0 * (f0[0] + f1[0]),
+            1.0 + h / 2.0 * (f0[1] + f1[1]),
+        ];
         assert!((y[0] - heun[0]).abs() < 1e-15 && (y[1] - heun[1]).abs() < 1e-15);
     }
 

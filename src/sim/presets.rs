@@ -60,7 +60,11 @@ fn paper_example(s: &mut Setup, friction: Friction) {
         lugre,
         wheel: Wheel::default(),
         controller: Controller::default(),
-        scenario: Scenario { friction, static_map: StaticMap::Distributed, ..Scenario::default() },
+        scenario: Scenario {
+            friction,
+            static_map: StaticMap::Distributed,
+            ..Scenario::default()
+        },
         ..*s
     };
 }
@@ -147,7 +151,9 @@ mod tests {
     fn every_preset_is_valid_and_names_are_unique() {
         let all = all();
         for p in &all {
-            p.setup().validate().unwrap_or_else(|e| panic!("{}: {e}", p.name));
+            p.setup()
+                .validate()
+                .unwrap_or_else(|e| panic!("{}: {e}", p.name));
             assert_eq!(all.iter().filter(|q| q.name == p.name).count(), 1);
         }
         assert_eq!(find("ice").expect("ice").setup().pacejka, Pacejka::ICE);

@@ -84,9 +84,20 @@ pub fn run(setup: &Setup) -> Result<Run, SimError> {
         Friction::Static => Plant::Static(sc.static_map),
         f => Plant::Dynamic(f.dynamic().unwrap_or(DynamicModel::Lumped)),
     };
-    let mut sys = WheelSystem::new(setup.tire(), setup.wheel, setup.controller, sc.mode, plant);
+    let mut sys = WheelSystem::new(
+        setup.tire(),
+        setup.wheel,
+        setup.controller,
+        sc.mode,
+        plant,
+        sc.rig,
+    );
     let dim = sys.dim();
-    let cells = if sc.friction == Friction::Cells { sys.friction_states() } else { 0 };
+    let cells = if sc.friction == Friction::Cells {
+        sys.friction_states()
+    } else {
+        0
+    };
     let r = setup.wheel.r;
 
     let mut y = vec![0.0; dim];
@@ -129,13 +140,17 @@ pub fn run(setup: &Setup) -> Result<Run, SimError> {
             Integrator::Fixed => steps >= fixed_steps,
             Integrator::Adaptive => t >= sc.t_end,
         };
-        rec.record(t, &y, &sys, x, phi, r, done);
+        rec.record(t, &y, &sys, (x, phi), r, done);
         if done {
             break;
         }
         match sc.integrator {
             Integrator::Fixed => {
-                let t_next = if steps + 1 == fixed_steps { sc.t_end } else { (steps + 1) as f64 * sc.dt };
+                let t_next = if steps + 1 == fixed_steps {
+                    sc.t_end
+                } else {
+                    (steps + 1) as f64 * sc.dt
+                };
                 h = t_next - t;
                 ros.step(&mut sys, &y, &f0, h, &mut y_new);
                 (x, phi) = advance(x, phi, h, &y, &y_new);
@@ -143,13 +158,20 @@ pub fn run(setup: &Setup) -> Result<Run, SimError> {
             }
             Integrator::Adaptive => loop {
                 if steps + rejected >= sc.max_steps {
-                    return Err(SimError::TooManySteps { limit: sc.max_steps, t });
+                    return Err(SimError::TooManySteps {
+                        limit: sc.max_steps,
+                        t,
+                    });
                 }
                 let last = t + h >= sc.t_end;
                 let step = if last { sc.t_end - t } else { h };
                 ros.step(&mut sys, &y, &f0, step, &mut y_new);
                 let err = ros.error_norm(step, &y, &y_new, &atol, sc.rtol, &groups);
-                let factor = if err == 0.0 { GROW_MAX } else { SAFETY * err.powf(-0.5) };
+                let factor = if err == 0.0 {
+                    GROW_MAX
+                } else {
+                    SAFETY * err.powf(-0.5)
+                };
                 if err <= 1.0 {
                     (x, phi) = advance(x, phi, step, &y, &y_new);
                     t = if last { sc.t_end } else { t + step };
@@ -166,17 +188,29 @@ pub fn run(setup: &Setup) -> Result<Run, SimError> {
         std::mem::swap(&mut y, &mut y_new);
         steps += 1;
     }
-    Ok(Run { setup: *setup, series: rec.series, steps, rejected })
+    Ok(Run {
+        setup: *setup,
+        series: rec.series,
+        steps,
+        rejected,
+    })
 }
 
 /// Distance and wheel angle by the trapezoidal rule (second order, like ROS2).
 #[inline]
 fn advance(x: f64, phi: f64, h: f64, y: &[f64], y_new: &[f64]) -> (f64, f64) {
-    (x + 0.5 * h * (y[0] + y_new[0]), phi + 0.5 * h * (y[1] + y_new[1]))
+    (
+        x + 0.5 * h * (y[0] + y_new[0]),
+        phi + 0.5 * h * (y[1] + y_new[1]),
+    )
 }
 
 fn check_finite(t: f64, y: &[f64], force: f64) -> Result<(), SimError> {
-    let bad = [("speed v", y[0]), ("wheel speed ω", y[1]), ("friction force F", force)];
+    let bad = [
+        ("speed v", y[0]),
+        ("wheel speed ω", y[1]),
+        ("friction force F", force),
+    ];
     match bad.into_iter().find(|(_, x)| !x.is_finite()) {
         Some((quantity, value)) => Err(SimError::NonFinite { t, quantity, value }),
         None => Ok(()),
@@ -197,7 +231,9 @@ struct Recorder {
 impl Recorder {
     fn new(t_end: f64, samples: usize, rows: usize, cells: usize) -> Self {
         let mut series = Series::with_capacity(rows);
-        let snapshots = if cells > 0 { PROFILE_SNAPSHOTS.min(PROFILE_VALUES_MAX / cells).max(2) } else { 0 };
+        let snapshots = PROFILE_VALUES_MAX
+            .checked_div(cells)
+            .map_or(0, |n| PROFILE_SNAPSHOTS.min(n).max(2));
         series.profiles.cells = cells;
         series.profiles.t.reserve(snapshots);
         series.profiles.z.reserve(snapshots * cells);
@@ -205,13 +241,26 @@ impl Recorder {
             series,
             interval: t_end / (samples - 1) as f64,
             next: 0.0,
-            profile_interval: if snapshots > 1 { t_end / (snapshots - 1) as f64 } else { f64::INFINITY },
+            profile_interval: if snapshots > 1 {
+                t_end / (snapshots - 1) as f64
+            } else {
+                f64::INFINITY
+            },
             next_profile: 0.0,
             cells,
         }
     }
 
-    fn record(&mut self, t: f64, y: &[f64], sys: &WheelSystem, x: f64, phi: f64, r: f64, last: bool) {
+    /// Record the state at `t` (with the distance and wheel angle `(x, φ)`) if a sample is due.
+    fn record(
+        &mut self,
+        t: f64,
+        y: &[f64],
+        sys: &WheelSystem,
+        (x, phi): (f64, f64),
+        r: f64,
+        last: bool,
+    ) {
         // a small slack so that rounding in t never skips a sample
         let slack = 1e-9 * self.interval;
         if !(last || t + slack >= self.next) {

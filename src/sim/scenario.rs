@@ -118,6 +118,9 @@ pub struct Scenario {
     pub max_steps: usize,
     /// Most rows recorded (evenly in time; every step when there are fewer).
     pub samples: usize,
+    /// Test rig: hold v and ω at their initial values (the tire on a drum) so that only the
+    /// friction state evolves — the step response of a friction model at constant slip.
+    pub rig: bool,
 }
 
 impl Default for Scenario {
@@ -135,6 +138,7 @@ impl Default for Scenario {
             rtol: 1e-6,
             max_steps: DEFAULT_MAX_STEPS,
             samples: 20_000,
+            rig: false,
         }
     }
 }
@@ -224,7 +228,12 @@ impl Scenario {
             check_range("omega0", "rad/s", w, closed(-1e5), closed(1e5))?;
         }
         if self.dt > self.t_end {
-            return Err(ParamError::new("dt", "s", format!("be ≤ t_end = {} s", self.t_end), self.dt));
+            return Err(ParamError::new(
+                "dt",
+                "s",
+                format!("be ≤ t_end = {} s", self.t_end),
+                self.dt,
+            ));
         }
         if self.max_steps == 0 || self.max_steps > MAX_STEPS_CEILING {
             return Err(ParamError::new(

@@ -119,20 +119,76 @@ impl Series {
     /// All columns in output order: `t,v,omega,s,S,F,mu,u,x,phi,x_p,y_p,z,F_hat`.
     pub fn columns(&self) -> [Column<'_>; 14] {
         [
-            Column { name: "t", unit: "s", data: &self.t },
-            Column { name: "v", unit: "m/s", data: &self.v },
-            Column { name: "omega", unit: "rad/s", data: &self.omega },
-            Column { name: "s", unit: "", data: &self.s },
-            Column { name: "S", unit: "m/s", data: &self.sliding },
-            Column { name: "F", unit: "N", data: &self.force },
-            Column { name: "mu", unit: "", data: &self.mu },
-            Column { name: "u", unit: "N m", data: &self.torque },
-            Column { name: "x", unit: "m", data: &self.x },
-            Column { name: "phi", unit: "rad", data: &self.phi },
-            Column { name: "x_p", unit: "m", data: &self.x_p },
-            Column { name: "y_p", unit: "m", data: &self.y_p },
-            Column { name: "z", unit: "m", data: &self.z },
-            Column { name: "F_hat", unit: "N", data: &self.force_hat },
+            Column {
+                name: "t",
+                unit: "s",
+                data: &self.t,
+            },
+            Column {
+                name: "v",
+                unit: "m/s",
+                data: &self.v,
+            },
+            Column {
+                name: "omega",
+                unit: "rad/s",
+                data: &self.omega,
+            },
+            Column {
+                name: "s",
+                unit: "",
+                data: &self.s,
+            },
+            Column {
+                name: "S",
+                unit: "m/s",
+                data: &self.sliding,
+            },
+            Column {
+                name: "F",
+                unit: "N",
+                data: &self.force,
+            },
+            Column {
+                name: "mu",
+                unit: "",
+                data: &self.mu,
+            },
+            Column {
+                name: "u",
+                unit: "N m",
+                data: &self.torque,
+            },
+            Column {
+                name: "x",
+                unit: "m",
+                data: &self.x,
+            },
+            Column {
+                name: "phi",
+                unit: "rad",
+                data: &self.phi,
+            },
+            Column {
+                name: "x_p",
+                unit: "m",
+                data: &self.x_p,
+            },
+            Column {
+                name: "y_p",
+                unit: "m",
+                data: &self.y_p,
+            },
+            Column {
+                name: "z",
+                unit: "m",
+                data: &self.z,
+            },
+            Column {
+                name: "F_hat",
+                unit: "N",
+                data: &self.force_hat,
+            },
         ]
     }
 
@@ -176,7 +232,11 @@ mod tests {
         assert_eq!(nearest_index(&ts, 1.6), Some(2));
         assert_eq!(nearest_index(&ts, 9.0), Some(2));
         assert_eq!(nearest_index(&[], 9.0), None);
-        let s = Series { t: ts.to_vec(), v: vec![0.0, 10.0, 0.0], ..Series::default() };
+        let s = Series {
+            t: ts.to_vec(),
+            v: vec![0.0, 10.0, 0.0],
+            ..Series::default()
+        };
         assert!((s.at(&s.v, 0.25) - 2.5).abs() < 1e-15);
         assert_eq!(s.at(&s.v, 5.0), 0.0);
     }

@@ -54,7 +54,9 @@ pub enum SetupError {
     #[error("unknown parameter{} {}", if .0.len() > 1 { "s" } else { "" }, .0.join(", "))]
     Unknown(Vec<String>),
     /// Written by a newer tirelab.
-    #[error("written by a newer tirelab (format version {0}; this one reads up to {SETUP_VERSION})")]
+    #[error(
+        "written by a newer tirelab (format version {0}; this one reads up to {SETUP_VERSION})"
+    )]
     Version(u32),
     /// A value outside the valid box.
     #[error("{0}")]
@@ -64,7 +66,11 @@ pub enum SetupError {
 impl Setup {
     /// The static-map parameter bundle.
     pub fn tire(&self) -> Tire {
-        Tire { lugre: self.lugre, pacejka: self.pacejka, burckhardt: self.burckhardt }
+        Tire {
+            lugre: self.lugre,
+            pacejka: self.pacejka,
+            burckhardt: self.burckhardt,
+        }
     }
 
     /// Validate everything, in one place.
@@ -74,7 +80,11 @@ impl Setup {
         self.burckhardt.validate()?;
         self.wheel.validate()?;
         self.controller.validate()?;
-        let states = self.scenario.friction.dynamic().map_or(0, |d| d.states(&self.lugre));
+        let states = self
+            .scenario
+            .friction
+            .dynamic()
+            .map_or(0, |d| d.states(&self.lugre));
         self.scenario.validate(states)
     }
 
@@ -83,7 +93,8 @@ impl Setup {
     pub fn from_json_strict(text: &str) -> Result<Self, SetupError> {
         let mut unknown = Vec::new();
         let mut de = serde_json::Deserializer::from_str(text);
-        let setup: Self = serde_ignored::deserialize(&mut de, |path| unknown.push(path.to_string()))?;
+        let setup: Self =
+            serde_ignored::deserialize(&mut de, |path| unknown.push(path.to_string()))?;
         de.end()?;
         if !unknown.is_empty() {
             return Err(SetupError::Unknown(unknown));
@@ -92,7 +103,10 @@ impl Setup {
             return Err(SetupError::Version(setup.version));
         }
         setup.validate()?;
-        Ok(Self { version: SETUP_VERSION, ..setup })
+        Ok(Self {
+            version: SETUP_VERSION,
+            ..setup
+        })
     }
 
     /// Parse a JSON setup leniently (saved app state): unknown keys are ignored, missing keys take
@@ -103,7 +117,10 @@ impl Setup {
             return Err(SetupError::Version(setup.version));
         }
         setup.validate()?;
-        Ok(Self { version: SETUP_VERSION, ..setup })
+        Ok(Self {
+            version: SETUP_VERSION,
+            ..setup
+        })
     }
 
     /// Pretty JSON (what `--params` reads).
@@ -119,7 +136,10 @@ mod tests {
     #[test]
     fn json_round_trips_and_is_strict() {
         let s = Setup::default();
-        assert_eq!(Setup::from_json_strict(&s.to_json()).expect("round trip"), s);
+        assert_eq!(
+            Setup::from_json_strict(&s.to_json()).expect("round trip"),
+            s
+        );
         let e = Setup::from_json_strict(r#"{"lugre": {"sigma_0": 3}}"#).expect_err("typo");
         assert_eq!(e.to_string(), "unknown parameter lugre.sigma_0");
         let e = Setup::from_json_strict(r#"{"wheel": {"m": -1}}"#).expect_err("negative mass");

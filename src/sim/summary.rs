@@ -59,13 +59,17 @@ impl Summary {
             peak_mu = peak_mu.max(s.mu[i].abs());
         }
         let t_end = s.t[n - 1];
-        let from = s.t.partition_point(|&t| t < (1.0 - STEADY_WINDOW) * t_end).min(n - 1);
+        let from =
+            s.t.partition_point(|&t| t < (1.0 - STEADY_WINDOW) * t_end)
+                .min(n - 1);
         let window = (n - from) as f64;
         let steady_force = s.force[from..].iter().sum::<f64>() / window;
         let steady_slip = s.s[from..].iter().map(|x| x.abs()).sum::<f64>() / window;
         let (lo, hi) = s.torque[from..]
             .iter()
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &u| (a.min(u), b.max(u)));
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &u| {
+                (a.min(u), b.max(u))
+            });
         let eta = c.eta(mode, wheel);
         let (reach_bound, layer) = match c.law {
             Law::Off => (f64::INFINITY, 0.0),
@@ -75,7 +79,10 @@ impl Summary {
         let reach_time = if c.law == Law::Off {
             None
         } else {
-            s.sliding.iter().position(|x| x.abs() <= layer).map(|i| s.t[i])
+            s.sliding
+                .iter()
+                .position(|x| x.abs() <= layer)
+                .map(|i| s.t[i])
         };
         Self {
             peak_force,
@@ -86,7 +93,11 @@ impl Summary {
             final_v: s.v[n - 1],
             final_omega: s.omega[n - 1],
             distance: s.x[n - 1],
-            reach_bound: if reach_bound.is_finite() { reach_bound } else { f64::INFINITY },
+            reach_bound: if reach_bound.is_finite() {
+                reach_bound
+            } else {
+                f64::INFINITY
+            },
             reach_time,
             peak_mu,
             torque_ripple: hi - lo,

@@ -56,6 +56,7 @@ pub struct WheelSystem {
     controller: Controller,
     mode: Mode,
     plant: Plant,
+    rig: bool,
     normal_force: f64,
     feedforward: f64,
     n: usize,
@@ -79,13 +80,15 @@ pub struct WheelSystem {
 }
 
 impl WheelSystem {
-    /// A system for these parameters (assumed valid).
+    /// A system for these parameters (assumed valid). With `rig`, v and ω are held fixed and only
+    /// the friction states evolve.
     pub fn new(
         tire: Tire,
         wheel: Wheel,
         controller: Controller,
         mode: Mode,
         plant: Plant,
+        rig: bool,
     ) -> Self {
         let n = match plant {
             Plant::Static(_) => 0,
@@ -97,6 +100,7 @@ impl WheelSystem {
             controller,
             mode,
             plant,
+            rig,
             normal_force: wheel.normal_force(),
             feedforward: controller.feedforward(mode, &wheel),
             n,
@@ -165,11 +169,26 @@ impl LinearlyImplicit for WheelSystem {
             Estimate::Plant => force,
             Estimate::Map(map) => self.normal_force * self.static_mu(map, v, omega),
         };
-        let sliding = self.controller.sliding_variable(self.mode, &self.wheel, v, omega);
-        let torque = self.controller.torque(self.mode, &self.wheel, force_hat, sliding);
-        dy[0] = force / self.wheel.m;
-        dy[1] = (torque - r * force) / self.wheel.j;
-        self.outputs = Outputs { force, mu, force_hat, torque, sliding };
+        let sliding = self
+            .controller
+            .sliding_variable(self.mode, &self.wheel, v, omega);
+        let torque = self
+            .controller
+            .torque(self.mode, &self.wheel, force_hat, sliding);
+        if self.rig {
+            dy[0] = 0.0;
+            dy[1] = 0.0;
+        } else {
+            dy[0] = force / self.wheel.m;
+            dy[1] = (torque - r * force) / self.wheel.j;
+        }
+        self.outputs = Outputs {
+            force,
+            mu,
+            force_hat,
+            torque,
+            sliding,
+        };
     }
 
     fn factor(&mut self, y: &[f64], c: f64) {
@@ -201,22 +220,43 @@ impl LinearlyImplicit for WheelSystem {
                 (fn_ * a, fn_ * b)
             }
         };
-        let sliding = self.controller.sliding_variable(self.mode, &self.wheel, v, omega);
+        let sliding = self
+            .controller
+            .sliding_variable(self.mode, &self.wheel, v, omega);
         let slope = self.controller.switching_secant(sliding);
         let (s_v, s_w) = self.controller.sliding_gradient(self.mode, &self.wheel);
         let k_sw = self.mode.sign() * self.controller.k * slope;
-        let ff = if self.controller.law == Law::Off { 0.0 } else { self.feedforward };
+        let ff = if self.controller.law == Law::Off {
+            0.0
+        } else {
+            self.feedforward
+        };
         let u_v = ff * fh_v - k_sw * s_v;
         let u_w = ff * fh_w - k_sw * s_w;
         let (m, j) = (self.wheel.m, self.wheel.j);
-        let jac = [
-            [fn_ * mu_v / m, fn_ * mu_w / m],
-            [(u_v - r * fn_ * mu_v) / j, (u_w - r * fn_ * mu_w) / j],
-        ];
-        let k_z = if uses_plant_force { self.feedforward } else { 0.0 };
-        self.b = [fn_ / m, fn_ * (k_z - r) / j];
+        let jac = if self.rig {
+            [[0.0; 2]; 2]
+        } else {
+            [
+                [fn_ * mu_v / m, fn_ * mu_w / m],
+                [(u_v - r * fn_ * mu_v) / j, (u_w - r * fn_ * mu_w) / j],
+            ]
+        };
+        let k_z = if uses_plant_force {
+            self.feedforward
+        } else {
+            0.0
+        };
+        self.b = if self.rig {
+            [0.0; 2]
+        } else {
+            [fn_ / m, fn_ * (k_z - r) / j]
+        };
         let bw = self.beta_w;
-        let mut a = [[1.0 - c * jac[0][0], -c * jac[0][1]], [-c * jac[1][0], 1.0 - c * jac[1][1]]];
+        let mut a = [
+            [1.0 - c * jac[0][0], -c * jac[0][1]],
+            [-c * jac[1][0], 1.0 - c * jac[1][1]],
+        ];
         for (i, row) in a.iter_mut().enumerate() {
             for (k, entry) in row.iter_mut().enumerate() {
                 *entry -= c * c * self.b[i] * bw[k];
@@ -235,9 +275,15 @@ impl LinearlyImplicit for WheelSystem {
             sum += x;
             prev = x;
         }
-        let bw = if self.n > 0 { self.beta.0 * sum + (self.beta.1 - self.beta.0) * prev } else { 0.0 };
+        let bw = if self.n > 0 {
+            self.beta.0 * sum + (self.beta.1 - self.beta.0) * prev
+        } else {
+            0.0
+        };
         let c = self.c;
-        let p = self.schur.apply([bm[0] + c * self.b[0] * bw, bm[1] + c * self.b[1] * bw]);
+        let p = self
+            .schur
+            .apply([bm[0] + c * self.b[0] * bw, bm[1] + c * self.b[1] * bw]);
         bm[0] = p[0];
         bm[1] = p[1];
         for (zi, w) in bz.iter_mut().zip(&self.w) {
@@ -269,7 +315,11 @@ impl WheelSystem {
         let loss_w = (k_w.c - k.c) / dw;
         let transports = d.transports();
         let up = if transports { k.c } else { 0.0 };
-        let (up_r, up_w) = if transports { ((k_r.c - k.c) / dv, loss_w) } else { (0.0, 0.0) };
+        let (up_r, up_w) = if transports {
+            ((k_r.c - k.c) / dv, loss_w)
+        } else {
+            (0.0, 0.0)
+        };
         let loss = k.a + k.c;
         self.diag_inv = 1.0 / (1.0 + c * loss);
         self.sub = c * up;
@@ -278,7 +328,10 @@ impl WheelSystem {
             let b = (p.sigma0 - p.sigma1 * k.a) / n;
             (b, b)
         } else {
-            ((p.sigma0 + p.sigma1 * (up - loss)) / n, (p.sigma0 - p.sigma1 * loss) / n)
+            (
+                (p.sigma0 + p.sigma1 * (up - loss)) / n,
+                (p.sigma0 - p.sigma1 * loss) / n,
+            )
         };
         // C_i = ∂ż_i/∂(v, ω) and W = (I − cT)⁻¹ C in one sweep; Σz and z_n for ∂μ/∂(v, ω)
         let (mut z_prev, mut w_prev, mut sum_z, mut sum_w) = (0.0, [0.0; 2], 0.0, [0.0; 2]);
@@ -298,12 +351,17 @@ impl WheelSystem {
         }
         let z_last = z_prev;
         let (bc, bl) = self.beta;
-        self.beta_w =
-            [bc * sum_w[0] + (bl - bc) * w_prev[0], bc * sum_w[1] + (bl - bc) * w_prev[1]];
+        self.beta_w = [
+            bc * sum_w[0] + (bl - bc) * w_prev[0],
+            bc * sum_w[1] + (bl - bc) * w_prev[1],
+        ];
         let (sum_d_vr, sum_d_w) = if bristle {
             (n - a_r * sum_z, 0.0)
         } else {
-            (n - loss_r * sum_z + up_r * (sum_z - z_last), -loss_w * sum_z + up_w * (sum_z - z_last))
+            (
+                n - loss_r * sum_z + up_r * (sum_z - z_last),
+                -loss_w * sum_z + up_w * (sum_z - z_last),
+            )
         };
         let mu_vr = p.sigma1 * sum_d_vr / n + p.sigma2;
         let mu_wvr = p.sigma1 * sum_d_w / n;
