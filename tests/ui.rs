@@ -89,6 +89,47 @@ fn picking_a_preset_and_undoing_it() {
     assert_eq!(h.state().state.setup.lugre.sigma0, 40.0);
 }
 
+/// A state showing `view` with the help closed, at a fixed playback time.
+fn at(view: View) -> State {
+    let mut s = State {
+        view,
+        show_help: false,
+        ..State::default()
+    };
+    s.playback.t = 0.15;
+    s
+}
+
+#[test]
+fn maps_theta_family_snapshot() {
+    let mut s = at(View::Maps);
+    s.maps.family = Family::Theta;
+    let mut h = harness(s, [1000.0, 640.0]);
+    h.run();
+    h.snapshot_options("maps_theta", &options());
+}
+
+#[test]
+fn time_view_snapshot() {
+    let mut h = harness(at(View::Time), [1100.0, 760.0]);
+    h.run();
+    h.snapshot_options("time", &options());
+}
+
+#[test]
+fn wheel_view_snapshot() {
+    let mut h = harness(at(View::Wheel), [1000.0, 560.0]);
+    h.run();
+    h.snapshot_options("wheel", &options());
+}
+
+#[test]
+fn narrow_phone_layout_snapshot() {
+    let mut h = harness(at(View::Maps), [390.0, 844.0]);
+    h.run();
+    h.snapshot_options("phone_maps", &options());
+}
+
 #[test]
 fn views_switch_by_their_tabs() {
     let mut h = harness(State::default(), [1000.0, 700.0]);
@@ -101,4 +142,122 @@ fn views_switch_by_their_tabs() {
     h.run();
     assert_eq!(h.state().state.view, View::Wheel);
     let _ = Family::Theta;
+}
+
+#[test]
+fn moving_theta_redraws_the_theta_family() {
+    let mut s = at(View::Maps);
+    s.maps.family = Family::Theta;
+    let mut h = harness(s, [1000.0, 700.0]);
+    h.run();
+    let before = h.state().derived.curves[0].points.clone();
+    h.get_by_role_and_label(Role::Slider, "θ")
+        .set_value_accesskit(0.5);
+    h.run();
+    let app = h.state();
+    assert_eq!(app.state.setup.lugre.theta, 0.5);
+    let after = &app.derived.curves[0].points;
+    // μ scales with θ away from s = 0 (the distributed curve is θ·g times a slip factor)
+    let ratio = after[200].y / before[200].y;
+    assert!((ratio - 0.5).abs() < 0.1, "ratio {ratio}");
+    assert!(app.derived.curves[0].label.contains("θ = 0.5"));
+}
+
+#[test]
+fn play_pause_and_scrub_the_wheel() {
+    let mut s = at(View::Wheel);
+    s.playback.t = 0.0;
+    s.playback.rate = 1.0;
+    let mut h = harness(s, [1000.0, 560.0]);
+    h.run();
+    h.get_by_label("▶ play").click();
+    h.run_steps(10);
+    let t1 = h.state().state.playback.t;
+    assert!(h.state().state.playback.playing && t1 > 0.0, "t = {t1}");
+    h.get_by_label("⏸ pause").click();
+    h.run();
+    let t2 = h.state().state.playback.t;
+    h.run_steps(5);
+    assert!(!h.state().state.playback.playing);
+    assert_eq!(h.state().state.playback.t, t2, "time moved while paused");
+    h.get_by_role_and_label(Role::Slider, "t s")
+        .set_value_accesskit(0.2);
+    h.run();
+    assert!((h.state().state.playback.t - 0.2).abs() < 1e-12);
+}
+
+/// Only the wheel picture, at a vertical offset (negative: partly above the window).
+struct WheelOnly {
+    derived: tirelab::app::derived::Derived,
+    top: f32,
+}
+
+impl eframe::App for WheelOnly {
+    fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
+        let derived = &self.derived;
+        egui::Area::new(egui::Id::unique("wheel_only"))
+            .fixed_pos(egui::pos2(0.0, self.top))
+            .constrain(false)
+            .show(ui.ctx(), |ui| {
+                tirelab::app::wheel_view::wheel_canvas(
+                    ui,
+                    derived,
+                    0.2,
+                    egui::vec2(600.0, 300.0),
+                    0.25,
+                )
+            });
+    }
+}
+
+fn wheel_only(top: f32, ppp: f32) -> Harness<'static, WheelOnly> {
+    let mut derived = tirelab::app::derived::Derived::default();
+    derived.update_runs(&tirelab::sim::Setup::default());
+    Harness::builder()
+        .with_size([600.0, 300.0])
+        .with_pixels_per_point(ppp)
+        .wgpu()
+        .build_eframe(move |cc| {
+            tirelab::app::fonts::install(&cc.egui_ctx);
+            tirelab::render::wheel_pass::WheelPipeline::register(
+                cc.wgpu_render_state.as_ref().expect("wgpu"),
+            );
+            WheelOnly { derived, top }
+        })
+}
+
+#[test]
+fn the_wheel_is_not_squashed_when_partly_off_screen() {
+    let full = wheel_only(0.0, 1.0).render().expect("render");
+    let shift = 100u32;
+    let moved = wheel_only(-(shift as f32), 1.0).render().expect("render");
+    let (w, h) = (full.width(), full.height());
+    let mut differing = 0u32;
+    for y in 0..h - shift {
+        for x in 0..w {
+            let a = full.get_pixel(x, y + shift).0;
+            let b = moved.get_pixel(x, y).0;
+            if a.iter().zip(b).any(|(p, q)| p.abs_diff(q) > 2) {
+                differing += 1;
+            }
+        }
+    }
+    // the picture only moved: what is visible is what was there before
+    assert!(
+        differing <= w * (h - shift) / 1000,
+        "{differing} pixels differ"
+    );
+    // and it is not blank
+    let lit = (0..h)
+        .flat_map(|y| (0..w).map(move |x| (x, y)))
+        .filter(|&(x, y)| full.get_pixel(x, y).0[0] > 120)
+        .count();
+    assert!(lit > 2000, "only {lit} bright pixels");
+}
+
+#[test]
+fn the_wheel_is_crisp_at_a_fractional_pixels_per_point() {
+    let mut h = wheel_only(0.0, 1.5);
+    h.run();
+    h.snapshot_options("wheel_ppp_1_5", &options());
 }

@@ -25,6 +25,11 @@ const BACKENDS = [
   { name: 'webgl2', flags: ['--disable-features=WebGPU'], expect: 'Gl' },
   { name: 'webgpu', flags: WEBGPU_FLAGS, expect: 'BrowserWebGpu' },
 ];
+const VIEWS = [
+  { label: 'μ–s maps', file: 'maps' },
+  { label: 'Time histories', file: 'time' },
+  { label: 'Wheel (Fig. 6)', file: 'wheel', play: true },
+];
 const MIME = { '.html': 'text/html', '.js': 'text/javascript', '.wasm': 'application/wasm',
   '.json': 'application/json', '.png': 'image/png', '.ico': 'image/x-icon', '.css': 'text/css' };
 
@@ -167,11 +172,72 @@ async function runBackend(backend, url, serverOrigin) {
     summary[backend.name] = { firstFrameMs, frameMsWhileDragging: s1.frameMs, framesDuringDrag: s1.frames - frames0 };
   }
   // idle: no repaints without input
+  await settle(page);
   const idle0 = (await stats(page)).frames;
   await page.waitForTimeout(2000);
   const idleFps = ((await stats(page)).frames - idle0) / 2;
   check(idleFps <= 1, `idle frame rate ${idleFps} fps`);
   summary[backend.name] = { ...summary[backend.name], idleFps };
+
+  // every view at a laptop and a phone size
+  for (const [w, h] of [[1280, 720], [390, 844]]) {
+    await page.setViewportSize({ width: w, height: h });
+    await settle(page);
+    for (const view of VIEWS) {
+      const tab = (await stats(page)).widgets?.[`tab:${view.label}`];
+      check(Array.isArray(tab), `${w}×${h}: the '${view.label}' tab is on screen`);
+      if (!Array.isArray(tab)) continue;
+      await page.mouse.click(tab[0] + tab[2] / 2, tab[1] + tab[3] / 2);
+      await settle(page);
+      if (view.play) {
+        const play = (await stats(page)).widgets?.['button:play'];
+        check(Array.isArray(play), `${w}×${h}: the play button is on screen`);
+        if (Array.isArray(play)) {
+          await page.mouse.click(play[0] + play[2] / 2, play[1] + play[3] / 2);
+          const f0 = (await stats(page)).frames;
+          await page.waitForTimeout(1000);
+          const s1 = await stats(page);
+          const fps = s1.frames - f0;
+          check(fps >= 2, `${w}×${h}: playing repaints (${fps} fps, ${s1.frameMs.toFixed(2)} ms per frame)`);
+          summary[backend.name][`playFps${w}`] = fps;
+          summary[backend.name][`playFrameMs${w}`] = s1.frameMs;
+          await page.mouse.click(play[0] + play[2] / 2, play[1] + play[3] / 2);
+          await settle(page);
+        }
+      }
+      const shot = await page.screenshot();
+      fs.writeFileSync(path.join(OUT, `${backend.name}-${view.file}-${w}x${h}.png`), shot);
+      const p = await pixelStats(context, shot);
+      check(p.std > 15 && p.colors > 60, `${w}×${h}: ${view.label} is drawn (luma σ = ${p.std.toFixed(1)}, ${p.colors} colours)`);
+    }
+  }
+  await page.setViewportSize({ width: 1280, height: 720 });
+
+  // offline once loaded: the service worker serves the app's own files
+  await page.evaluate(async () => { await navigator.serviceWorker.ready; });
+  await page.waitForFunction(() => navigator.serviceWorker.controller !== null, null, { timeout: 15000 });
+  await context.setOffline(true);
+  await page.reload();
+  try {
+    await page.waitForFunction(() => (window.tirelabStats?.frames ?? 0) > 0, null, { timeout: 30000, polling: 'raf' });
+    check(true, 'the page reloads and runs offline');
+  } catch (e) {
+    check(false, `the page does not run offline: ${e.message}`);
+  }
+  await context.setOffline(false);
+
+  // corrupted saved state: defaults with a notice, never a crash
+  for (const [bad, expected] of [['{"version": 1, "setup": garbage', 'could not be read'], ['{"version": 99}', 'newer tirelab']]) {
+    await page.evaluate((b) => { sessionStorage.setItem('plant', b); }, bad);
+    await page.addInitScript(() => {
+      const b = sessionStorage.getItem('plant');
+      if (b !== null) { localStorage.setItem('tirelab_state', b); sessionStorage.removeItem('plant'); }
+    });
+    await page.reload();
+    await page.waitForFunction(() => (window.tirelabStats?.frames ?? 0) > 0, null, { timeout: 30000, polling: 'raf' });
+    const s = await stats(page);
+    check(typeof s.notice === 'string' && s.notice.includes(expected), `planted bad state → defaults with a notice (${s.notice})`);
+  }
 
   check(errors.length === 0, `no console errors${errors.length ? ': ' + errors.join(' | ') : ''}`);
   check(foreign.length === 0, `no request beyond the page's own files${foreign.length ? ': ' + foreign.join(', ') : ''}`);

@@ -7,7 +7,7 @@ use super::state::{Family, MapsSettings};
 use crate::model::presets::surfaces;
 use crate::model::{Curve, StaticMap, Tire};
 use crate::sim::compare::{Comparison, compare};
-use crate::sim::{Setup, Summary};
+use crate::sim::{Series, Setup, Summary};
 
 /// Points per μ–s curve.
 pub const CURVE_POINTS: usize = 401;
@@ -37,6 +37,51 @@ pub struct CurveData {
     pub excess: Option<f64>,
 }
 
+/// The quantities of the time view, in plot order.
+pub const QUANTITIES: [(&str, &str); 6] = [
+    ("torque u", "N m"),
+    ("slip s", ""),
+    ("friction force F", "N"),
+    ("speed v and rω", "m/s"),
+    ("sliding variable S", "m/s"),
+    ("distance x", "m"),
+];
+
+/// One run's curves for the time view, `[quantity] → (t, y)` points, plus rω for the speed plot.
+pub struct TimeCurves {
+    /// The quantities of [`QUANTITIES`].
+    pub quantities: [Vec<PlotPoint>; 6],
+    /// rω (m/s), drawn dashed on the speed plot.
+    pub surface_speed: Vec<PlotPoint>,
+}
+
+impl TimeCurves {
+    fn of(s: &Series, r: f64) -> Self {
+        let col = |y: &[f64]| {
+            s.t.iter()
+                .zip(y)
+                .map(|(&t, &y)| PlotPoint::new(t, y))
+                .collect()
+        };
+        Self {
+            quantities: [
+                col(&s.torque),
+                col(&s.s),
+                col(&s.force),
+                col(&s.v),
+                col(&s.sliding),
+                col(&s.x),
+            ],
+            surface_speed: s
+                .t
+                .iter()
+                .zip(&s.omega)
+                .map(|(&t, &w)| PlotPoint::new(t, r * w))
+                .collect(),
+        }
+    }
+}
+
 /// The comparison runs and their key numbers.
 pub struct Runs {
     /// Both runs.
@@ -45,6 +90,17 @@ pub struct Runs {
     pub fixed: Summary,
     /// Summary of the dynamic run.
     pub dynamic: Summary,
+    /// Plot data of the static run.
+    pub fixed_curves: TimeCurves,
+    /// Plot data of the dynamic run.
+    pub dynamic_curves: TimeCurves,
+}
+
+impl Runs {
+    /// The end of the runs (s).
+    pub fn t_end(&self) -> f64 {
+        self.runs.dynamic.series.t.last().copied().unwrap_or(0.0)
+    }
 }
 
 /// Cached results.
@@ -81,9 +137,12 @@ impl Derived {
             return;
         }
         let start = web_time::Instant::now();
+        let r = setup.wheel.r;
         self.runs = Some(compare(setup).map_err(|e| e.to_string()).map(|runs| Runs {
             fixed: Summary::of(&runs.fixed),
             dynamic: Summary::of(&runs.dynamic),
+            fixed_curves: TimeCurves::of(&runs.fixed.series, r),
+            dynamic_curves: TimeCurves::of(&runs.dynamic.series, r),
             runs,
         }));
         self.runs_key = Some(*setup);

@@ -12,7 +12,7 @@ pub mod probe;
 pub mod state;
 mod theme;
 mod time_view;
-mod wheel_view;
+pub mod wheel_view;
 
 #[cfg(not(target_arch = "wasm32"))]
 pub mod native;
@@ -185,7 +185,14 @@ impl TireLab {
                 &self.derived,
                 self.state.show_help,
             ),
-            View::Time => time_view::show(ui, &self.derived, self.state.show_help, r),
+            View::Time => {
+                time_view::show(
+                    ui,
+                    &self.derived,
+                    &mut self.state.playback,
+                    self.state.show_help,
+                );
+            }
             View::Wheel => {
                 wheel_view::show(
                     ui,
@@ -195,6 +202,26 @@ impl TireLab {
                     r,
                 );
             }
+        }
+    }
+
+    /// A figure preset also shows its figure.
+    fn after_preset(&mut self, applied: Option<&'static str>) {
+        use crate::model::{Mode, StaticMap};
+        match applied {
+            Some("fig3") => {
+                self.state.view = View::Maps;
+                self.state.maps.family = state::Family::Theta;
+                self.state.maps.model = StaticMap::Distributed;
+                self.state.maps.mode = Mode::Braking;
+                self.state.maps.speed = 20.0;
+            }
+            Some("fig4" | "fig5") => self.state.view = View::Time,
+            Some("fig6") => {
+                self.state.view = View::Wheel;
+                self.state.playback.t = self.state.setup.scenario.t_end;
+            }
+            _ => {}
         }
     }
 
@@ -249,9 +276,12 @@ impl eframe::App for TireLab {
         if narrow {
             egui::CentralPanel::default().show(ui, |ui| {
                 egui::ScrollArea::vertical().show(ui, |ui| {
-                    ui.toggle_value(&mut self.show_params_narrow, "⚙ parameters");
+                    ui.toggle_value(&mut self.show_params_narrow, "☰ Parameters")
+                        .on_hover_text("Show or hide every parameter");
                     if self.show_params_narrow {
-                        params_panel::show(ui, &mut self.state.setup, &mut self.notice);
+                        let applied =
+                            params_panel::show(ui, &mut self.state.setup, &mut self.notice);
+                        self.after_preset(applied);
                         ui.separator();
                     }
                     ui.set_min_height(480.0);

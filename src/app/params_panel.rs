@@ -75,10 +75,10 @@ fn choice<T: PartialEq + Copy>(
     before != *value
 }
 
-/// Draw the whole panel; returns a status line to show when something notable happened (a
-/// preset with its provenance).
-pub fn show(ui: &mut Ui, setup: &mut Setup, notice: &mut Option<String>) {
-    presets_menu(ui, setup, notice);
+/// Draw the whole panel. A preset applied here writes its provenance into `notice` and is
+/// returned by name (the app then shows the view it belongs to).
+pub fn show(ui: &mut Ui, setup: &mut Setup, notice: &mut Option<String>) -> Option<&'static str> {
+    let applied = presets_menu(ui, setup, notice);
     ui.separator();
 
     section(ui, "Road and tire: g(v_r), θ", true, |ui| {
@@ -247,6 +247,11 @@ pub fn show(ui: &mut Ui, setup: &mut Setup, notice: &mut Option<String>) {
             );
         });
         group_sliders(ui, Scenario::SPECS, Group::Scenario, sc);
+        omega0_row(ui, sc);
+        ui.checkbox(&mut sc.rig, "test rig: hold v and ω").on_hover_text(
+            "The tire on a test drum: v and ω stay at their initial values and only the friction \
+             state evolves — the step response of the friction model at constant slip.",
+        );
         ui.horizontal(|ui| {
             choice(
                 ui,
@@ -262,6 +267,30 @@ pub fn show(ui: &mut Ui, setup: &mut Setup, notice: &mut Option<String>) {
                  with its embedded 1st-order estimate to rtol.",
             );
         });
+    });
+    applied
+}
+
+fn omega0_row(ui: &mut Ui, sc: &mut Scenario) {
+    ui.horizontal(|ui| {
+        let mut set = sc.omega0.is_some();
+        if ui
+            .checkbox(&mut set, "set ω(0)")
+            .on_hover_text("Give ω(0) directly (e.g. a wheel spinning at v = 0) instead of s(0).")
+            .changed()
+        {
+            sc.omega0 = set.then_some(sc.v0 / 0.25);
+        }
+        if let Some(mut w) = sc.omega0 {
+            let r = ui.add(
+                Slider::new(&mut w, 0.0..=300.0)
+                    .clamping(SliderClamping::Never)
+                    .text("ω(0) rad/s"),
+            );
+            if r.changed() && w.is_finite() && w.abs() <= 1e5 {
+                sc.omega0 = Some(w);
+            }
+        }
     });
 }
 
@@ -296,7 +325,12 @@ fn section(ui: &mut Ui, title: &str, open: bool, body: impl FnOnce(&mut Ui)) {
         .show(ui, body);
 }
 
-fn presets_menu(ui: &mut Ui, setup: &mut Setup, notice: &mut Option<String>) {
+fn presets_menu(
+    ui: &mut Ui,
+    setup: &mut Setup,
+    notice: &mut Option<String>,
+) -> Option<&'static str> {
+    let mut applied = None;
     ui.horizontal_wrapped(|ui| {
         ui.label("Presets:");
         for group in [
@@ -315,6 +349,7 @@ fn presets_menu(ui: &mut Ui, setup: &mut Setup, notice: &mut Option<String>) {
                     if button.clicked() {
                         (p.apply)(setup);
                         *notice = Some(format!("{}. {}", p.title, p.provenance));
+                        applied = Some(p.name);
                         ui.close();
                     }
                 }
@@ -323,4 +358,5 @@ fn presets_menu(ui: &mut Ui, setup: &mut Setup, notice: &mut Option<String>) {
             .on_hover_text(group.label());
         }
     });
+    applied
 }

@@ -1,60 +1,16 @@
 //! The time view: the static and dynamic runs of the traction controller together (Figs. 4-5),
-//! on linked time axes with a shared cursor, and their key numbers.
+//! on linked time axes with a shared cursor, the playback time marked, and their key numbers.
 
 use egui::{Grid, RichText, Ui};
-use egui_plot::{Legend, Line, Plot, PlotPoints};
+use egui_plot::{Legend, Line, LineStyle, Plot, VLine};
 
-use super::derived::{Derived, Runs};
+use super::derived::{Derived, QUANTITIES, Runs};
 use super::help;
+use super::state::Playback;
 use super::theme;
-use crate::sim::Series;
 
-/// One plotted quantity.
-struct Quantity {
-    title: &'static str,
-    unit: &'static str,
-    get: fn(&Series) -> Vec<[f64; 2]>,
-}
-
-fn pairs(t: &[f64], y: impl Iterator<Item = f64>) -> Vec<[f64; 2]> {
-    t.iter().copied().zip(y).map(|(t, y)| [t, y]).collect()
-}
-
-const QUANTITIES: [Quantity; 6] = [
-    Quantity {
-        title: "torque u",
-        unit: "N m",
-        get: |s| pairs(&s.t, s.torque.iter().copied()),
-    },
-    Quantity {
-        title: "slip s",
-        unit: "",
-        get: |s| pairs(&s.t, s.s.iter().copied()),
-    },
-    Quantity {
-        title: "friction force F",
-        unit: "N",
-        get: |s| pairs(&s.t, s.force.iter().copied()),
-    },
-    Quantity {
-        title: "speed v",
-        unit: "m/s",
-        get: |s| pairs(&s.t, s.v.iter().copied()),
-    },
-    Quantity {
-        title: "sliding variable S",
-        unit: "m/s",
-        get: |s| pairs(&s.t, s.sliding.iter().copied()),
-    },
-    Quantity {
-        title: "distance x",
-        unit: "m",
-        get: |s| pairs(&s.t, s.x.iter().copied()),
-    },
-];
-
-/// Draw the view.
-pub fn show(ui: &mut Ui, derived: &Derived, show_help: bool, r: f64) {
+/// Draw the view. Clicking a plot moves the playback time there (the wheel view follows).
+pub fn show(ui: &mut Ui, derived: &Derived, playback: &mut Playback, show_help: bool) {
     if show_help {
         help::panel(ui, help::TIME);
     }
@@ -69,65 +25,70 @@ pub fn show(ui: &mut Ui, derived: &Derived, show_help: bool, r: f64) {
     numbers(ui, runs);
     let link = egui::Id::unique("time_link");
     let columns = if ui.available_width() > 700.0 { 2 } else { 1 };
-    let plot_h = ((ui.available_height() - 20.0)
-        / (QUANTITIES.len() as f32 / columns as f32).ceil())
-    .clamp(120.0, 260.0);
-    Grid::new("time_plots").num_columns(columns).show(ui, |ui| {
-        for (i, q) in QUANTITIES.iter().enumerate() {
-            let width = ui.available_width().min(if columns == 2 {
-                0.5 * ui.ctx().content_rect().width()
-            } else {
-                f32::INFINITY
-            });
-            ui.vertical(|ui| {
-                ui.set_width(width.max(200.0) - 20.0);
-                Plot::new(q.title)
+    let rows = QUANTITIES.len().div_ceil(columns);
+    let spacing = ui.spacing().item_spacing;
+    let plot_h =
+        ((ui.available_height() - rows as f32 * spacing.y) / rows as f32).clamp(140.0, 320.0);
+    let plot_w = (ui.available_width() - (columns as f32 - 1.0) * spacing.x) / columns as f32;
+    let t_now = playback.t;
+    let mut clicked_t = None;
+    for row in 0..rows {
+        ui.horizontal(|ui| {
+            for i in row * columns..((row + 1) * columns).min(QUANTITIES.len()) {
+                let (title, unit) = QUANTITIES[i];
+                let y_label = if unit.is_empty() {
+                    title.to_string()
+                } else {
+                    format!("{title} ({unit})")
+                };
+                let response = Plot::new(title)
+                    .width(plot_w)
                     .height(plot_h)
-                    .legend(Legend::default())
+                    .legend(Legend::default().position(egui_plot::Corner::RightBottom))
                     .link_axis(link, [true, false])
                     .link_cursor(link, [true, false])
                     .x_axis_label("t (s)")
-                    .y_axis_label(if q.unit.is_empty() {
-                        q.title.to_string()
-                    } else {
-                        format!("{} ({})", q.title, q.unit)
-                    })
+                    .y_axis_label(y_label)
                     .allow_scroll(false)
                     .show(ui, |plot| {
                         plot.line(
                             Line::new(
                                 "static (Fig. 4)",
-                                PlotPoints::from((q.get)(&runs.runs.fixed.series)),
+                                runs.fixed_curves.quantities[i].as_slice(),
                             )
                             .color(theme::STATIC),
                         );
                         plot.line(
                             Line::new(
                                 "dynamic (Fig. 5)",
-                                PlotPoints::from((q.get)(&runs.runs.dynamic.series)),
+                                runs.dynamic_curves.quantities[i].as_slice(),
                             )
                             .color(theme::DYNAMIC),
                         );
-                        if q.title == "speed v" {
-                            for (name, run, color) in [
-                                ("rω static", &runs.runs.fixed.series, theme::STATIC),
-                                ("rω dynamic", &runs.runs.dynamic.series, theme::DYNAMIC),
+                        if i == 3 {
+                            for (name, curves, color) in [
+                                ("rω static", &runs.fixed_curves, theme::STATIC),
+                                ("rω dynamic", &runs.dynamic_curves, theme::DYNAMIC),
                             ] {
-                                let pts = pairs(&run.t, run.omega.iter().map(|w| w * r));
                                 plot.line(
-                                    Line::new(name, PlotPoints::from(pts))
-                                        .color(color.gamma_multiply(0.6))
-                                        .style(egui_plot::LineStyle::dashed_loose()),
+                                    Line::new(name, curves.surface_speed.as_slice())
+                                        .color(color.gamma_multiply(0.7))
+                                        .style(LineStyle::dashed_loose()),
                                 );
                             }
                         }
+                        plot.vline(VLine::new("", t_now).color(egui::Color32::GRAY));
+                        if plot.response().clicked() {
+                            clicked_t = plot.pointer_coordinate().map(|p| p.x);
+                        }
                     });
-            });
-            if (i + 1) % columns == 0 {
-                ui.end_row();
+                super::probe::record(ui, format!("plot:{title}"), response.response.rect);
             }
-        }
-    });
+        });
+    }
+    if let Some(t) = clicked_t {
+        playback.t = t.clamp(0.0, runs.t_end());
+    }
 }
 
 fn numbers(ui: &mut Ui, runs: &Runs) {
@@ -151,7 +112,7 @@ fn numbers(ui: &mut Ui, runs: &Runs) {
         };
         row(
             ui,
-            "peak |F| during the transient",
+            "peak |F| in the transient",
             a.peak_force.0,
             b.peak_force.0,
             "N",

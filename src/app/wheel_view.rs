@@ -41,12 +41,11 @@ pub fn controls(ui: &mut Ui, playback: &mut Playback, t_end: f64) {
         } else {
             "▶ play"
         };
-        if ui
-            .button(label)
-            .on_hover_text("Play or pause (space)")
-            .clicked()
-            || ui.input(|i| i.key_pressed(egui::Key::Space))
-        {
+        let button = ui.button(label).on_hover_text("Play or pause (space)");
+        super::probe::record(ui, "button:play", button.rect);
+        let space =
+            ui.memory(|m| m.focused().is_none()) && ui.input(|i| i.key_pressed(egui::Key::Space));
+        if button.clicked() || space {
             if !playback.playing && playback.t >= t_end {
                 playback.t = 0.0;
             }
@@ -75,12 +74,14 @@ pub fn controls(ui: &mut Ui, playback: &mut Playback, t_end: f64) {
             .on_hover_text("Playback speed: simulated time per real time");
         ui.label("speed");
         playback.t = playback.t.clamp(0.0, t_end);
-        ui.add(
-            egui::Slider::new(&mut playback.t, 0.0..=t_end)
-                .text("t s")
-                .max_decimals(4),
-        )
-        .on_hover_text("Scrub through the run");
+        let scrub = ui
+            .add(
+                egui::Slider::new(&mut playback.t, 0.0..=t_end)
+                    .text("t s")
+                    .max_decimals(4),
+            )
+            .on_hover_text("Scrub through the run");
+        super::probe::record(ui, "slider:t", scrub.rect);
     });
 }
 

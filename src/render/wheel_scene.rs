@@ -140,7 +140,8 @@ pub fn build(
         // the rim point itself (started at the contact point)
         let a = -std::f64::consts::FRAC_PI_2 - phi;
         let rim_point = [centre[0] + r * a.cos(), centre[1] + r * a.sin()];
-        mesh.disc(rim_point, 0.07 * r, 16, lane.color);
+        mesh.disc(rim_point, 0.1 * r, 20, lane.color);
+        mesh.circle(rim_point, 0.1 * r, 20, 1.0, palette.spokes);
         layout.lanes.push(([x_min, y0 + lane_h - 0.4 * r], centre));
     }
     (mesh, layout)

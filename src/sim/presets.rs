@@ -107,6 +107,16 @@ pub fn all() -> Vec<Preset> {
             provenance: format!("{EXAMPLE_PROVENANCE} The wheel obeys the lumped model (4)-(5)."),
             apply: |s| paper_example(s, Friction::Lumped),
         },
+        Preset {
+            name: "fig6",
+            group: PresetGroup::Figure,
+            title: "Fig. 6: distance travelled and the rim point's trace",
+            provenance: format!(
+                "{EXAMPLE_PROVENANCE} The runs of Figs. 4 and 5; the app shows both wheels, the \
+                 command line runs the dynamic one (columns x, x_p, y_p)."
+            ),
+            apply: |s| paper_example(s, Friction::Lumped),
+        },
     ];
     for set in sets {
         v.push(Preset {
