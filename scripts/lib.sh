@@ -19,20 +19,25 @@ ensure_wasm_target() {
     say "adding the wasm32-unknown-unknown target"
     rustup target add wasm32-unknown-unknown
   fi
+  # the web build rebuilds std for size (see scripts/web.sh)
+  if ! rustup component list --installed 2>/dev/null | grep -q '^rust-src'; then
+    say "adding the rust-src component"
+    rustup component add rust-src
+  fi
 }
 
 ensure_wasm_bindgen() {
   local want have
   want="$(wasm_bindgen_version)"
   [ -n "$want" ] || die "cannot read the wasm-bindgen version from Cargo.lock"
-  have="$("$TOOLS/bin/wasm-bindgen" --version 2>/dev/null | awk '{print $2}')"
+  have="$("$TOOLS/bin/wasm-bindgen" --version 2>/dev/null | awk '{print $2}' || true)"
   if [ "$have" != "$want" ]; then
     say "installing wasm-bindgen-cli $want into .tools (once, ~4 min)"
     cargo install wasm-bindgen-cli --version "=$want" --root "$TOOLS" --quiet
   fi
 }
 
-# wasm-opt (binaryen) from crates.io: Debian's binaryen 108 writes modules browsers reject.
+# wasm-opt (binaryen) from the Rust package registry: Debian's binaryen 108 writes modules browsers reject.
 WASM_OPT_VERSION=0.116.1
 ensure_wasm_opt() {
   if ! "$TOOLS/bin/wasm-opt" --version 2>/dev/null | grep -q "version 116"; then

@@ -29,13 +29,24 @@ ensure_wasm_opt
 
 cd "$ROOT"
 say "building the wasm (profile web)"
-cargo build --profile web --target wasm32-unknown-unknown --bin tirelab
+# Size: the page's wasm must stay within 4 MiB (1.5 MiB gzipped), and egui's text stack plus
+# wgpu's WebGPU and WebGL2 paths leave little room. On top of the `web` profile (opt-level z, fat
+# LTO, panic = abort) and WebAssembly SIMD, this build drops panic locations, prints Debug values
+# shallowly (type and variant names; naga's GLSL writer for WebGL2 needs them, so not `none`) and
+# rebuilds std with the same settings in its `optimize_for_size` variant. These are unstable
+# flags of the stable compiler, enabled for this one build with RUSTC_BOOTSTRAP. Measured on the
+# app before the fit, link and export features: 4.06 MB / 1.66 MB gzipped without these flags,
+# 3.73 MB / 1.54 MB with them.
+RUSTC_BOOTSTRAP=1 \
+RUSTFLAGS="-C target-feature=+simd128 -Zlocation-detail=none -Zfmt-debug=shallow" \
+  cargo build --profile web --target wasm32-unknown-unknown --bin tirelab -Zbuild-std=std,panic_abort \
+  -Zbuild-std-features=optimize_for_size
 out="$ROOT/dist"
 rm -rf "$out.tmp" && mkdir -p "$out.tmp"
 wasm-bindgen --target web --no-typescript --out-dir "$out.tmp" \
   "$ROOT/target/wasm32-unknown-unknown/web/tirelab.wasm"
 say "optimising with wasm-opt"
-wasm-opt -Oz --enable-bulk-memory --enable-nontrapping-float-to-int \
+wasm-opt -Oz --enable-simd --enable-bulk-memory --enable-nontrapping-float-to-int \
   --enable-sign-ext --enable-reference-types --enable-multivalue --enable-mutable-globals \
   "$out.tmp/tirelab_bg.wasm" -o "$out.tmp/tirelab_bg.opt.wasm"
 mv "$out.tmp/tirelab_bg.opt.wasm" "$out.tmp/tirelab_bg.wasm"

@@ -16,6 +16,8 @@
 
 #![cfg_attr(test, allow(clippy::float_cmp))]
 
+pub mod export;
+pub mod fit;
 pub mod model;
 pub mod sim;
 

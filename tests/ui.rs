@@ -20,8 +20,7 @@ fn harness(state: State, size: [f32; 2]) -> Harness<'static, TireLab> {
         .with_pixels_per_point(1.0)
         .wgpu()
         .build_eframe(move |cc| {
-            let mut app = TireLab::new(cc);
-            app.state = state;
+            let mut app = TireLab::ephemeral(cc, state);
             app.show_timings = false;
             app
         })
@@ -205,7 +204,7 @@ impl eframe::App for WheelOnly {
                     0.2,
                     egui::vec2(600.0, 300.0),
                     0.25,
-                )
+                );
             });
     }
 }
@@ -260,4 +259,104 @@ fn the_wheel_is_crisp_at_a_fractional_pixels_per_point() {
     let mut h = wheel_only(0.0, 1.5);
     h.run();
     h.snapshot_options("wheel_ppp_1_5", &options());
+}
+
+#[test]
+fn controller_lab_snapshot() {
+    let mut h = harness(at(View::Controller), [1000.0, 700.0]);
+    h.run();
+    let rows = h
+        .state()
+        .derived
+        .chatter
+        .as_ref()
+        .and_then(|c| c.as_ref().ok())
+        .map(Vec::len);
+    assert_eq!(rows, Some(1 + tirelab::sim::chatter::PHIS.len()));
+    h.snapshot_options("controller", &options());
+}
+
+#[test]
+fn the_controller_can_believe_a_static_map() {
+    let mut h = harness(at(View::Controller), [1000.0, 700.0]);
+    h.run();
+    h.get_by_label("map: distributed (12)").click();
+    h.run();
+    assert_eq!(
+        h.state().state.setup.controller.estimate,
+        tirelab::sim::Estimate::Map(tirelab::model::StaticMap::Distributed)
+    );
+    let worst = h
+        .state()
+        .derived
+        .chatter
+        .as_ref()
+        .and_then(|c| c.as_ref().ok())
+        .map(|rows| rows[rows.len() - 1].slip_error);
+    assert!(worst.is_some_and(|e| e > 1e-4), "{worst:?}");
+}
+
+#[test]
+fn contact_patch_snapshot() {
+    let mut s = at(View::Wheel);
+    s.playback.patch = true;
+    let mut h = harness(s, [1000.0, 700.0]);
+    h.run();
+    let cells = h
+        .state()
+        .derived
+        .patch
+        .as_ref()
+        .and_then(|p| p.as_ref().ok())
+        .map(|p| p.cells.series.profiles.cells);
+    assert_eq!(cells, Some(h.state().state.setup.lugre.cells));
+    h.snapshot_options("contact_patch", &options());
+}
+
+#[test]
+fn fit_a_surface_and_apply_it() {
+    let mut h = harness(at(View::Fit), [1000.0, 760.0]);
+    h.run();
+    h.get_by_label("▶ Fit").click();
+    h.run();
+    let (rms, initial) = h.state().fit.rms().expect("a fit");
+    assert!(rms < 0.2 * initial, "{rms} vs {initial}");
+    h.snapshot_options("fit", &options());
+    h.get_by_label("Apply to the lab").click();
+    h.run();
+    let sigma0 = h.state().state.setup.lugre.sigma0;
+    assert!((sigma0 - 40.0).abs() > 1.0, "σ0 still {sigma0}");
+    h.get_by_label("⟲ Undo").click();
+    h.run();
+    assert_eq!(h.state().state.setup.lugre.sigma0, 40.0);
+}
+
+#[test]
+fn the_runs_paths_are_drawn_over_the_maps() {
+    let mut s = at(View::Maps);
+    s.maps.paths = true;
+    let mut h = harness(s, [1000.0, 640.0]);
+    h.run();
+    let path = h
+        .state()
+        .derived
+        .ok_runs()
+        .map(|r| r.dynamic_curves.path.len());
+    assert!(path.is_some_and(|n| n > 100), "{path:?}");
+    h.snapshot_options("maps_paths", &options());
+}
+
+#[test]
+fn a_copied_link_reopens_the_same_state() {
+    use tirelab::app::permalink::{decode, encode};
+    let mut h = harness(at(View::Maps), [1000.0, 640.0]);
+    h.run();
+    h.get_by_role_and_label(Role::Slider, "θ")
+        .set_value_accesskit(0.6);
+    h.run();
+    let link = encode(&h.state().state);
+    let reopened =
+        decode(&format!("http://127.0.0.1:8080/#{link}"), &State::default()).expect("link");
+    assert_eq!(reopened.setup, h.state().state.setup);
+    assert_eq!(reopened.setup.lugre.theta, 0.6);
 }

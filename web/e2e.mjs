@@ -4,7 +4,9 @@
 //
 // For WebGL2 and for WebGPU: load the page from 127.0.0.1, wait for the first frame, check the
 // console is clean, the canvas is not blank and the backend is the one asked for, drag a real
-// slider and check the picture changed. Screenshots go to web/test-results/ (git-ignored); a
+// slider and check the picture changed; visit every view at a laptop and a phone size; copy a
+// permalink and open it in a fresh page (same state, same picture); upload a CSV and fit it;
+// reload offline; plant corrupted saved state. Screenshots go to web/test-results/ (git-ignored); a
 // summary of the measurements to web/test-results/summary.json.
 import { chromium } from 'playwright-core';
 import http from 'node:http';
@@ -29,6 +31,7 @@ const VIEWS = [
   { label: 'μ–s maps', file: 'maps' },
   { label: 'Time histories', file: 'time' },
   { label: 'Wheel (Fig. 6)', file: 'wheel', play: true },
+  { label: 'Fit to data', file: 'fit' },
 ];
 const MIME = { '.html': 'text/html', '.js': 'text/javascript', '.wasm': 'application/wasm',
   '.json': 'application/json', '.png': 'image/png', '.ico': 'image/x-icon', '.css': 'text/css' };
@@ -124,6 +127,16 @@ async function drag(page, from, to, steps = 12) {
   await page.mouse.up();
 }
 
+/** Click the centre of a widget the app published. */
+async function clickWidget(page, name) {
+  await settle(page);
+  const r = (await stats(page)).widgets?.[name];
+  if (!Array.isArray(r)) throw new Error(`the widget '${name}' is not on screen`);
+  await page.mouse.click(r[0] + r[2] / 2, r[1] + r[3] / 2);
+  await page.waitForTimeout(100);
+  await settle(page);
+}
+
 async function runBackend(backend, url, serverOrigin) {
   console.log(`\n# ${backend.name}`);
   const userDataDir = fs.mkdtempSync(path.join(os.tmpdir(), 'tirelab-e2e-'));
@@ -212,6 +225,69 @@ async function runBackend(backend, url, serverOrigin) {
     }
   }
   await page.setViewportSize({ width: 1280, height: 720 });
+
+  // permalink round trip: change θ's neighbour B (done above), copy the link, open it in a page
+  // with no saved state, and compare the state and the picture
+  await clickWidget(page, 'tab:μ–s maps');
+  await clickWidget(page, 'button:link');
+  await clickWidget(page, 'button:copy-link');
+  const linked = await stats(page);
+  const hash = await page.evaluate(() => window.location.hash);
+  check(hash === '#' + linked.link && linked.link.length > 6, `Copy link put the setup in the URL (${hash.length} characters)`);
+  await page.keyboard.press('Escape');
+  await settle(page);
+  // the notice line differs; compare the plots below it
+  const clip = { x: 340, y: 120, width: 900, height: 540 };
+  const a = await page.screenshot({ clip });
+  const page2 = await context.newPage();
+  page2.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+  await page2.addInitScript(() => localStorage.clear());
+  await page2.goto(page.url());
+  await page2.waitForFunction(() => (window.tirelabStats?.frames ?? 0) > 0, null, { timeout: 90000, polling: 'raf' });
+  await settle(page2);
+  const s2 = await stats(page2);
+  check(s2.link === linked.link, 'the link reopens the same state');
+  check((s2.notice ?? '').includes('from the link'), `the page says it opened the link (${s2.notice})`);
+  await page2.keyboard.press('Escape');
+  await settle(page2);
+  const b = await page2.screenshot({ clip });
+  const same = await pixelStats(context, a, b);
+  check(same.changed < 0.01, `the linked page draws the same plots (${(100 * same.changed).toFixed(2)} % of pixels differ)`);
+  await page2.goto(page.url().split('#')[0] + '#1.not-base64!');
+  await page2.waitForFunction(() => (window.tirelabStats?.frames ?? 0) > 0, null, { timeout: 90000, polling: 'raf' });
+  const s3 = await stats(page2);
+  check((s3.notice ?? '').includes('could not be opened'), `a malformed link → defaults with a message (${s3.notice})`);
+  await page2.close();
+  await page.bringToFront();
+
+  // CSV upload through the file picker, then a fit
+  await clickWidget(page, 'tab:Fit to data');
+  const rows = ['s,mu'];
+  for (let i = 1; i <= 40; i++) {
+    const s = i / 40;
+    rows.push(`${s},${(0.9 * Math.sin(1.6 * Math.atan(12 * s - 0.3 * (12 * s - Math.atan(12 * s))))).toFixed(5)}`);
+  }
+  const csvPath = path.join(OUT, 'upload.csv');
+  fs.writeFileSync(csvPath, rows.join('\n') + '\n');
+  const chooser = page.waitForEvent('filechooser', { timeout: 15000 });
+  await clickWidget(page, 'button:open-csv');
+  try {
+    await (await chooser).setFiles(csvPath);
+    await page.waitForTimeout(300);
+    await settle(page);
+    await clickWidget(page, 'button:fit');
+    await page.waitForFunction(() => window.tirelabStats?.fitRms !== undefined, null, { timeout: 15000, polling: 100 });
+    const sf = await stats(page);
+    check(sf.fitRms < 0.5 * sf.fitInitialRms, `the uploaded CSV was fitted (rms ${sf.fitRms.toExponential(2)}, before ${sf.fitInitialRms.toExponential(2)})`);
+    const shot = await page.screenshot();
+    fs.writeFileSync(path.join(OUT, `${backend.name}-fit-upload.png`), shot);
+  } catch (e) {
+    check(false, `CSV upload and fit: ${e.message}`);
+  }
+
+  // the rest starts from the saved state, not from the link
+  await page.goto(page.url().split('#')[0]);
+  await page.waitForFunction(() => (window.tirelabStats?.frames ?? 0) > 0, null, { timeout: 90000, polling: 'raf' });
 
   // offline once loaded: the service worker serves the app's own files
   await page.evaluate(async () => { await navigator.serviceWorker.ready; });

@@ -6,8 +6,9 @@ use egui_plot::PlotPoint;
 use super::state::{Family, MapsSettings};
 use crate::model::presets::surfaces;
 use crate::model::{Curve, StaticMap, Tire};
+use crate::sim::chatter::{ChatterRow, sweep};
 use crate::sim::compare::{Comparison, compare};
-use crate::sim::{Series, Setup, Summary};
+use crate::sim::{Friction, Run, Series, Setup, Summary, run};
 
 /// Points per μ–s curve.
 pub const CURVE_POINTS: usize = 401;
@@ -53,6 +54,10 @@ pub struct TimeCurves {
     pub quantities: [Vec<PlotPoint>; 6],
     /// rω (m/s), drawn dashed on the speed plot.
     pub surface_speed: Vec<PlotPoint>,
+    /// The run's path on the μ–s plane, `(s, μ)` with μ signed like v_r.
+    pub path: Vec<PlotPoint>,
+    /// The sliding variable's phase portrait `(S, Ṡ)`, Ṡ by differences of the samples.
+    pub phase: Vec<PlotPoint>,
 }
 
 impl TimeCurves {
@@ -77,6 +82,19 @@ impl TimeCurves {
                 .iter()
                 .zip(&s.omega)
                 .map(|(&t, &w)| PlotPoint::new(t, r * w))
+                .collect(),
+            phase: s
+                .t
+                .windows(2)
+                .zip(s.sliding.windows(2))
+                .filter(|(t, _)| t[1] > t[0])
+                .map(|(t, y)| PlotPoint::new(0.5 * (y[0] + y[1]), (y[1] - y[0]) / (t[1] - t[0])))
+                .collect(),
+            path: s
+                .s
+                .iter()
+                .zip(&s.mu)
+                .map(|(&slip, &mu)| PlotPoint::new(slip, mu))
                 .collect(),
         }
     }
@@ -103,9 +121,23 @@ impl Runs {
     }
 }
 
+/// The runs of the contact-patch panel: the same setup on the N-cell and the κ-lumped model.
+pub struct PatchRuns {
+    /// N-cell model (13)-(17): the deflection profile δz(ζ, t).
+    pub cells: Run,
+    /// κ-lumped model: the mean deflection z̄(t).
+    pub kappa: Run,
+}
+
 /// Cached results.
 #[derive(Default)]
 pub struct Derived {
+    chatter_key: Option<Setup>,
+    /// The chattering sweep of the controller lab, or why it failed.
+    pub chatter: Option<Result<Vec<ChatterRow>, String>>,
+    patch_key: Option<Setup>,
+    /// The contact-patch runs, or why they failed (computed only while the panel is open).
+    pub patch: Option<Result<PatchRuns, String>>,
     maps_key: Option<(Tire, f64, MapsSettings)>,
     /// The μ–s curves.
     pub curves: Vec<CurveData>,
@@ -147,6 +179,32 @@ impl Derived {
         }));
         self.runs_key = Some(*setup);
         self.runs_ms = start.elapsed().as_secs_f64() * 1e3;
+    }
+
+    /// Bring the contact-patch runs up to date with `setup`.
+    pub fn update_patch(&mut self, setup: &Setup) {
+        if self.patch_key == Some(*setup) {
+            return;
+        }
+        let with = |friction| {
+            let mut s = *setup;
+            s.scenario.friction = friction;
+            run(&s).map_err(|e| e.to_string())
+        };
+        self.patch = Some(with(Friction::Cells).and_then(|cells| {
+            let kappa = with(Friction::Kappa)?;
+            Ok(PatchRuns { cells, kappa })
+        }));
+        self.patch_key = Some(*setup);
+    }
+
+    /// Bring the controller lab's chattering sweep up to date with `setup`.
+    pub fn update_chatter(&mut self, setup: &Setup) {
+        if self.chatter_key == Some(*setup) {
+            return;
+        }
+        self.chatter = Some(sweep(setup).map_err(|e| e.to_string()));
+        self.chatter_key = Some(*setup);
     }
 
     /// The comparison when it succeeded.

@@ -1,5 +1,5 @@
 //! The app's fonts: subsets of Noto (SIL OFL 1.1, see `assets/fonts/LICENSE.txt`) covering the
-//! Latin, Greek and mathematical characters tirelab shows — about a fifth of egui's default fonts,
+//! Latin, Greek and mathematical characters tirelab shows — a twentieth of egui's default fonts,
 //! which matters for the size of the web build.
 
 use std::sync::Arc;
@@ -7,19 +7,13 @@ use std::sync::Arc;
 use egui::{FontData, FontDefinitions, FontFamily};
 
 const SANS: &[u8] = include_bytes!("../../assets/fonts/NotoSans-Subset.ttf");
-const MONO: &[u8] = include_bytes!("../../assets/fonts/NotoSansMono-Subset.ttf");
 const MATH: &[u8] = include_bytes!("../../assets/fonts/NotoSansMath-Subset.ttf");
 const SYMBOLS: &[u8] = include_bytes!("../../assets/fonts/NotoSansSymbols2-Subset.ttf");
 
-/// The font definitions: Noto Sans with math and symbol fallbacks; Noto Sans Mono likewise.
+/// The font definitions: Noto Sans with math and symbol fallbacks, for both families.
 pub fn definitions() -> FontDefinitions {
     let mut defs = FontDefinitions::empty();
-    for (name, bytes) in [
-        ("sans", SANS),
-        ("mono", MONO),
-        ("math", MATH),
-        ("symbols", SYMBOLS),
-    ] {
+    for (name, bytes) in [("sans", SANS), ("math", MATH), ("symbols", SYMBOLS)] {
         defs.font_data
             .insert(name.to_owned(), Arc::new(FontData::from_static(bytes)));
     }
@@ -31,7 +25,8 @@ pub fn definitions() -> FontDefinitions {
     };
     defs.families
         .insert(FontFamily::Proportional, family("sans"));
-    defs.families.insert(FontFamily::Monospace, family("mono"));
+    // no monospace font: tirelab shows no code, and the web build is smaller without one
+    defs.families.insert(FontFamily::Monospace, family("sans"));
     defs
 }
 

@@ -35,6 +35,31 @@ cycloid.
 Try: play at 1/20 speed and watch the start, where the torque spins the wheel up; scrub with the \
 slider; compare where the two wheels are at t = 0.3 s.";
 
+/// The controller lab.
+pub const CONTROLLER: &str = "\
+The sliding-mode law (18) in its own plane: the phase portrait plots the sliding variable \
+S = (s − s_d)·rω against its rate Ṡ. From S(0) the state slides along the reaching law \
+Ṡ = −η·sgn(S) (21) to S = 0 and stays there. With sgn the torque flips between ±k at every \
+step once there — chattering, measured in the table as the torque's total variation per second \
+— while sat(S/Φ) replaces the switch by a slope inside the boundary layer |S| < Φ. The \
+controller computes its equivalent torque from an estimate F̂ of the friction force: from the \
+plant's own model it is exact, from a static map it is wrong while the bristles deflect, and \
+the slip settles off s_d by an error that grows with Φ.
+Try: switch F̂ to the distributed map and compare the slip errors across Φ; set the law to sgn \
+in the parameters and watch the phase portrait and the torque in the time view.";
+
+/// The fit view.
+pub const FIT: &str = "\
+Parameter identification: the free parameters of a static map are moved, by Levenberg–Marquardt, \
+until the map's |μ| over slip matches measured points as closely as possible (least squares). The \
+data is a CSV file with columns s (or slip), mu and optionally v — it never leaves this computer \
+— or one of the magic-formula surfaces taken as data, which shows how well the physically based \
+distributed model (12) can stand in for an empirical map. The table gives each fitted value with \
+its standard error from the curvature of the fit (s²(JᵀJ)⁻¹); 'undetermined' means the data \
+cannot tell that parameter apart from the others.
+Try: fit σ0, μc and μs of the distributed model to the dry surface, then to ice; add v_s and see \
+the errors grow when the data cannot separate it from μc; apply the fit and open the time view.";
+
 /// A framed help text with a heading.
 pub fn panel(ui: &mut Ui, text: &str) {
     Frame::group(ui.style()).show(ui, |ui| {

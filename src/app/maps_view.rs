@@ -2,7 +2,7 @@
 //! the optimal slip and the desired slip.
 
 use egui::{RichText, Ui};
-use egui_plot::{Legend, Line, Plot, Points, VLine};
+use egui_plot::{Legend, Line, LineStyle, Plot, PlotPoint, Points, VLine};
 
 use super::derived::Derived;
 use super::help;
@@ -45,6 +45,10 @@ pub fn show(
         }
         ui.checkbox(&mut maps.magnitude, "|μ|").on_hover_text(
             "Plot |μ| (braking curves positive, as in Fig. 3) instead of μ signed like v_r",
+        );
+        ui.checkbox(&mut maps.paths, "runs' paths").on_hover_text(
+            "Draw the time view's two runs on this plane: (s(t), μ(t)). The static run stays on its \
+             map; the dynamic one leaves it while the bristles deflect — what a static map hides.",
         );
         ui.selectable_value(&mut maps.mode, Mode::Braking, "braking");
         ui.selectable_value(&mut maps.mode, Mode::Driving, "driving");
@@ -107,6 +111,24 @@ pub fn show(
     }
 
     let sign = maps.mode.sign();
+    let magnitude = maps.magnitude;
+    if maps.paths {
+        match &derived.runs {
+            Some(Err(e)) => {
+                ui.label(RichText::new(format!("⚠ the runs failed: {e}")).color(theme::WARN));
+            }
+            _ => {
+                ui.label(
+                    RichText::new(
+                        "Paths: the runs' (s(t), μ(t)) at their own speed v(t) and mode; the curves \
+                         are at the fixed speed above.",
+                    )
+                    .small()
+                    .weak(),
+                );
+            }
+        }
+    }
     let s_d = setup.controller.s_d;
     Plot::new("mu_s")
         .legend(Legend::default())
@@ -146,5 +168,25 @@ pub fn show(
                 );
             }
             plot.vline(VLine::new("desired slip s_d", s_d).color(egui::Color32::GRAY));
+            if maps.paths
+                && let Some(runs) = derived.ok_runs()
+            {
+                let shown = |p: &[PlotPoint]| -> Vec<[f64; 2]> {
+                    p.iter()
+                        .map(|q| [q.x, if magnitude { q.y.abs() } else { q.y }])
+                        .collect()
+                };
+                plot.line(
+                    Line::new("static run (s, μ)", shown(&runs.fixed_curves.path))
+                        .color(theme::STATIC)
+                        .style(LineStyle::dashed_loose())
+                        .width(1.5),
+                );
+                plot.line(
+                    Line::new("dynamic run (s, μ)", shown(&runs.dynamic_curves.path))
+                        .color(theme::DYNAMIC)
+                        .width(2.0),
+                );
+            }
         });
 }

@@ -3,13 +3,19 @@
 //! The app asks the core for maps and runs exactly as the command line does ([`derived`]), so
 //! what a script prints is what the screen shows.
 
+mod controller_view;
 pub mod derived;
+pub mod exports;
+pub mod files;
+pub mod fit_view;
 pub mod fonts;
 mod help;
 mod maps_view;
 pub mod params_panel;
+pub mod permalink;
 pub mod probe;
 pub mod state;
+pub mod storage;
 mod theme;
 mod time_view;
 pub mod wheel_view;
@@ -27,8 +33,8 @@ use state::{State, View};
 use crate::render::wheel_pass::WheelPipeline;
 use crate::sim::Setup;
 
-/// Key of the persisted state in eframe's storage.
-pub const STORAGE_KEY: &str = "tirelab_state";
+/// Seconds between saves of a changed state.
+const SAVE_INTERVAL: f64 = 1.0;
 /// Most undo steps kept.
 const UNDO_DEPTH: usize = 100;
 /// Below this width (points) the panels stack.
@@ -51,21 +57,70 @@ pub struct TireLab {
     show_params_narrow: bool,
     /// Whether the status bar shows timings (off in snapshot tests, where they would differ).
     pub show_timings: bool,
+    /// Whether the state is saved (the real app; not the tests).
+    persist: bool,
+    saved: Option<State>,
+    last_save: Option<web_time::Instant>,
+    /// The fit view's data and result.
+    pub fit: fit_view::FitLab,
+    /// The "Open link" field.
+    link_text: String,
+    /// Where the central view was drawn (the PNG export's region).
+    central_rect: egui::Rect,
+    /// A PNG export waiting for its screenshot: file name.
+    pending_shot: Option<String>,
+    /// Where the screenshot arrives.
+    shot: std::sync::Arc<std::sync::Mutex<Option<std::sync::Arc<egui::ColorImage>>>>,
 }
 
 impl TireLab {
     /// The app from eframe's creation context: registers the wheel pipeline and restores the
-    /// saved state (defaults with a notice when it is unreadable).
+    /// saved state (defaults with a notice when it is unreadable); saves it as it changes.
     pub fn new(cc: &eframe::CreationContext<'_>) -> Self {
+        Self::prepare(cc);
+        #[allow(unused_mut)]
+        let (mut state, mut notice) = State::restore(storage::load().as_deref());
+        #[cfg(target_arch = "wasm32")]
+        if let Some(link) = web::location_hash() {
+            match permalink::decode(&link, &state) {
+                Ok(s) => {
+                    state = s;
+                    notice = Some("Opened the setup from the link.".to_string());
+                }
+                Err(e) => {
+                    state = State {
+                        show_help: state.show_help,
+                        ..State::default()
+                    };
+                    notice = Some(format!(
+                        "The link could not be opened: {e}. Defaults were loaded."
+                    ));
+                }
+            }
+        }
+        let mut app = Self::with_state(state, notice);
+        app.persist = true;
+        app
+    }
+
+    /// The app with `state` that neither reads nor writes the saved state (tests).
+    pub fn ephemeral(cc: &eframe::CreationContext<'_>, state: State) -> Self {
+        Self::prepare(cc);
+        Self::with_state(state, None)
+    }
+
+    /// Fonts and the wheel pipeline.
+    fn prepare(cc: &eframe::CreationContext<'_>) {
         fonts::install(&cc.egui_ctx);
         if let Some(rs) = cc.wgpu_render_state.as_ref() {
             WheelPipeline::register(rs);
             #[cfg(target_arch = "wasm32")]
-            web::set_backend(format!("{:?}", rs.adapter.get_info().backend));
+            web::set_backend(match rs.adapter.get_info().backend {
+                wgpu::Backend::BrowserWebGpu => "BrowserWebGpu",
+                wgpu::Backend::Gl => "Gl",
+                _ => "other",
+            });
         }
-        let saved = cc.storage.and_then(|s| s.get_string(STORAGE_KEY));
-        let (state, notice) = State::restore(saved.as_deref());
-        Self::with_state(state, notice)
     }
 
     /// The app with a given state (tests, permalinks).
@@ -81,6 +136,14 @@ impl TireLab {
             last_frame: None,
             show_params_narrow: false,
             show_timings: true,
+            persist: false,
+            saved: None,
+            last_save: None,
+            fit: fit_view::FitLab::default(),
+            link_text: String::new(),
+            central_rect: egui::Rect::NOTHING,
+            pending_shot: None,
+            shot: std::sync::Arc::default(),
         }
     }
 
@@ -148,6 +211,9 @@ impl TireLab {
             {
                 self.state.setup = Setup::default();
             }
+            ui.separator();
+            self.link_menu(ui);
+            self.export_menu(ui);
         });
         if let Some(n) = self.notice.clone() {
             ui.horizontal_wrapped(|ui| {
@@ -202,7 +268,186 @@ impl TireLab {
                     r,
                 );
             }
+            View::Controller => controller_view::show(
+                ui,
+                &mut self.state.setup,
+                &self.derived,
+                self.state.show_help,
+            ),
+            View::Fit => {
+                let applied = fit_view::show(
+                    ui,
+                    &mut self.fit,
+                    &mut self.state.fit,
+                    &self.state.setup,
+                    self.state.show_help,
+                );
+                if let Some(s) = applied {
+                    self.state.setup = s;
+                    self.notice = Some(
+                        "The fitted values are now the lab's parameters (Undo reverts)."
+                            .to_string(),
+                    );
+                }
+            }
         }
+    }
+
+    /// "Copy link" and "Open link": the whole setup as a URL (see [`permalink`]).
+    fn link_menu(&mut self, ui: &mut Ui) {
+        let menu = ui.menu_button("Link", |ui| {
+            let fragment = permalink::encode(&self.state);
+            let copy = ui
+                .button("Copy link to this setup")
+                .on_hover_text("The URL reopens exactly this setup, view and settings");
+            probe::record(ui, "button:copy-link", copy.rect);
+            if copy.clicked() {
+                #[cfg(target_arch = "wasm32")]
+                let link =
+                    web::set_location_hash(&fragment).unwrap_or_else(|| format!("#{fragment}"));
+                #[cfg(not(target_arch = "wasm32"))]
+                let link = format!("#{fragment}");
+                ui.ctx().copy_text(link.clone());
+                self.notice = Some(format!("Link copied ({} characters).", link.len()));
+                ui.close();
+            }
+            ui.label(RichText::new("Open a link (paste it here):").small());
+            let edit = ui.add(
+                egui::TextEdit::singleline(&mut self.link_text)
+                    .hint_text("https://…/#1.…")
+                    .desired_width(240.0),
+            );
+            let enter = edit.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter));
+            if ui.button("Open").clicked() || enter {
+                match permalink::decode(&self.link_text, &self.state) {
+                    Ok(s) => {
+                        self.state = s;
+                        self.notice = Some("Opened the setup from the link.".to_string());
+                        self.link_text.clear();
+                        ui.close();
+                    }
+                    Err(e) => self.notice = Some(format!("The link could not be opened: {e}.")),
+                }
+            }
+        });
+        probe::record(ui, "button:link", menu.response.rect);
+    }
+
+    /// Export the setup, the curves, the runs or a picture of the view.
+    fn export_menu(&mut self, ui: &mut Ui) {
+        ui.menu_button("⬇ Export", |ui| {
+            let mut out = Vec::new();
+            if ui
+                .button("Setup (JSON)")
+                .on_hover_text(
+                    "Loadable by the command line: tirelab sim --params tirelab-setup.json",
+                )
+                .clicked()
+            {
+                out.push(Ok(exports::setup_json(&self.state.setup)));
+            }
+            if ui
+                .button("μ–s curves (CSV)")
+                .on_hover_text("The curves of the μ–s view")
+                .clicked()
+            {
+                out.push(exports::curves_csv(&self.derived.curves));
+            }
+            if ui
+                .button("Time series (CSV)")
+                .on_hover_text("Both runs of the time view, the columns of 'tirelab sim'")
+                .clicked()
+            {
+                self.derived.update_runs(&self.state.setup);
+                match &self.derived.runs {
+                    Some(Ok(runs)) => out.extend(exports::runs_csv(runs).into_iter().map(Ok)),
+                    Some(Err(e)) => out.push(Err(format!("the runs failed: {e}"))),
+                    None => out.push(Err("the runs have not been computed".to_string())),
+                }
+            }
+            if ui
+                .button("This view (PNG)")
+                .on_hover_text("A picture of the plots or the wheel, at the screen's resolution")
+                .clicked()
+            {
+                let name = format!(
+                    "tirelab-{}.png",
+                    match self.state.view {
+                        View::Maps => "mu-s",
+                        View::Time => "time",
+                        View::Wheel => "wheel",
+                        View::Controller => "controller",
+                        View::Fit => "fit",
+                    }
+                );
+                self.pending_shot = Some(name);
+                let slot = self.shot.clone();
+                let ctx = ui.ctx().clone();
+                ui.ctx().request_screenshot(move |image| {
+                    if let Ok(mut s) = slot.lock() {
+                        *s = Some(image);
+                    }
+                    ctx.request_repaint();
+                });
+            }
+            if !out.is_empty() {
+                self.notice = Some(
+                    out.into_iter()
+                        .map(|e| e.and_then(|e| files::save(&e.name, e.mime, &e.bytes)))
+                        .map(|r| r.unwrap_or_else(|e| format!("Export failed: {e}.")))
+                        .collect::<Vec<_>>()
+                        .join(" "),
+                );
+                ui.close();
+            }
+        });
+    }
+
+    /// Turn a requested screenshot into the PNG of the central view.
+    fn take_screenshot(&mut self, ui: &Ui) {
+        if self.pending_shot.is_none() {
+            return;
+        }
+        let image = self.shot.lock().ok().and_then(|mut s| s.take());
+        let Some(image) = image else {
+            return;
+        };
+        let Some(name) = self.pending_shot.take() else {
+            return;
+        };
+        let ppp = ui.ctx().pixels_per_point();
+        let region = image.region(&self.central_rect, Some(ppp));
+        self.notice = Some(
+            files::png(&region)
+                .and_then(|bytes| files::save(&name, "image/png", &bytes))
+                .unwrap_or_else(|e| format!("Export failed: {e}.")),
+        );
+    }
+
+    /// Save the state when it changed (at most every [`SAVE_INTERVAL`] unless `now`; a later
+    /// frame is requested for a change that has to wait).
+    fn save_state(&mut self, ctx: Option<&egui::Context>, now: bool) {
+        if !self.persist || self.saved.as_ref() == Some(&self.state) {
+            return;
+        }
+        let waited = self
+            .last_save
+            .map_or(f64::INFINITY, |t| t.elapsed().as_secs_f64());
+        if !now && waited < SAVE_INTERVAL {
+            if let Some(ctx) = ctx {
+                ctx.request_repaint_after(std::time::Duration::from_secs_f64(
+                    SAVE_INTERVAL - waited,
+                ));
+            }
+            return;
+        }
+        if let Ok(text) = serde_json::to_string(&self.state)
+            && let Err(e) = storage::save(&text)
+        {
+            self.notice = Some(format!("The state could not be saved: {e}."));
+        }
+        self.saved = Some(self.state.clone());
+        self.last_save = Some(web_time::Instant::now());
     }
 
     /// A figure preset also shows its figure.
@@ -244,8 +489,14 @@ impl TireLab {
     fn update_derived(&mut self) {
         self.derived
             .update_maps(&self.state.setup, &self.state.maps);
-        if self.state.view != View::Maps {
+        if !matches!(self.state.view, View::Maps | View::Fit) || self.state.maps.paths {
             self.derived.update_runs(&self.state.setup);
+        }
+        if self.state.view == View::Controller {
+            self.derived.update_chatter(&self.state.setup);
+        }
+        if self.state.view == View::Wheel && self.state.playback.patch {
+            self.derived.update_patch(&self.state.setup);
         }
     }
 }
@@ -260,6 +511,7 @@ impl eframe::App for TireLab {
             .min(0.1);
         self.last_frame = Some(now);
         self.keyboard(ui);
+        self.take_screenshot(ui);
         self.update_derived();
         if let Some(runs) = self.derived.ok_runs() {
             let t_end = runs.runs.dynamic.series.t.last().copied().unwrap_or(0.0);
@@ -285,6 +537,7 @@ impl eframe::App for TireLab {
                         ui.separator();
                     }
                     ui.set_min_height(480.0);
+                    self.central_rect = ui.clip_rect();
                     self.central(ui);
                 });
             });
@@ -293,11 +546,17 @@ impl eframe::App for TireLab {
                 .resizable(true)
                 .default_size(330.0)
                 .show(ui, |ui| {
-                    egui::ScrollArea::vertical().show(ui, |ui| {
-                        params_panel::show(ui, &mut self.state.setup, &mut self.notice);
-                    });
+                    let applied = egui::ScrollArea::vertical()
+                        .show(ui, |ui| {
+                            params_panel::show(ui, &mut self.state.setup, &mut self.notice)
+                        })
+                        .inner;
+                    self.after_preset(applied);
                 });
-            egui::CentralPanel::default().show(ui, |ui| self.central(ui));
+            egui::CentralPanel::default().show(ui, |ui| {
+                self.central_rect = ui.max_rect();
+                self.central(ui);
+            });
         }
         self.commit(ui);
         // what the sliders changed this frame shows in this frame
@@ -310,6 +569,7 @@ impl eframe::App for TireLab {
         } else {
             0.8 * self.frame_ms + 0.2 * ms
         };
+        self.save_state(Some(ui.ctx()), false);
         let widgets = probe::take(ui.ctx());
         #[cfg(target_arch = "wasm32")]
         web::publish_stats(
@@ -317,13 +577,13 @@ impl eframe::App for TireLab {
             &self.derived,
             &widgets,
             self.notice.as_deref(),
+            &permalink::encode(&self.state),
+            self.fit.rms(),
         );
         let _ = widgets;
     }
 
-    fn save(&mut self, storage: &mut dyn eframe::Storage) {
-        if let Ok(text) = serde_json::to_string(&self.state) {
-            storage.set_string(STORAGE_KEY, text);
-        }
+    fn on_exit(&mut self) {
+        self.save_state(None, true);
     }
 }

@@ -3,6 +3,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use super::fit_view::FitSettings;
 use crate::model::{Mode, StaticMap};
 use crate::sim::Setup;
 
@@ -19,11 +20,21 @@ pub enum View {
     Time,
     /// The rolling wheels and the rim point's trace (Fig. 6).
     Wheel,
+    /// The controller: phase portrait, chattering, a mismatched estimate.
+    Controller,
+    /// Parameter identification from μ–s data.
+    Fit,
 }
 
 impl View {
     /// All views, in tab order.
-    pub const ALL: [Self; 3] = [Self::Maps, Self::Time, Self::Wheel];
+    pub const ALL: [Self; 5] = [
+        Self::Maps,
+        Self::Time,
+        Self::Wheel,
+        Self::Controller,
+        Self::Fit,
+    ];
 
     /// Tab label.
     pub fn label(self) -> &'static str {
@@ -31,6 +42,8 @@ impl View {
             Self::Maps => "μ–s maps",
             Self::Time => "Time histories",
             Self::Wheel => "Wheel (Fig. 6)",
+            Self::Controller => "Controller lab",
+            Self::Fit => "Fit to data",
         }
     }
 }
@@ -80,6 +93,8 @@ pub struct MapsSettings {
     pub overlay: [bool; 6],
     /// Plot |μ| (braking curves then rise like the paper's Fig. 3) instead of μ signed like v_r.
     pub magnitude: bool,
+    /// Draw the comparison runs' paths on the μ–s plane over the maps.
+    pub paths: bool,
 }
 
 impl Default for MapsSettings {
@@ -91,6 +106,7 @@ impl Default for MapsSettings {
             speed: 20.0,
             overlay: [true, false, true, true, true, true],
             magnitude: true,
+            paths: false,
         }
     }
 }
@@ -103,6 +119,8 @@ pub struct Playback {
     pub t: f64,
     /// Simulated seconds per real second (1 = real time, 0.01 = 1/100 slow motion).
     pub rate: f64,
+    /// Show the contact patch's deflection beside the wheels.
+    pub patch: bool,
     /// Playing (not persisted: a reload starts paused).
     #[serde(skip)]
     pub playing: bool,
@@ -113,6 +131,7 @@ impl Default for Playback {
         Self {
             t: 0.3,
             rate: 0.05,
+            patch: false,
             playing: false,
         }
     }
@@ -134,6 +153,8 @@ pub struct State {
     pub playback: Playback,
     /// Whether the explanatory texts are open.
     pub show_help: bool,
+    /// Fit view settings.
+    pub fit: FitSettings,
 }
 
 impl Default for State {
@@ -145,6 +166,7 @@ impl Default for State {
             maps: MapsSettings::default(),
             playback: Playback::default(),
             show_help: true,
+            fit: FitSettings::default(),
         }
     }
 }

@@ -34,8 +34,12 @@ pub fn show(ui: &mut Ui, derived: &Derived, playback: &mut Playback, show_help: 
     let mut clicked_t = None;
     for row in 0..rows {
         ui.horizontal(|ui| {
-            for i in row * columns..((row + 1) * columns).min(QUANTITIES.len()) {
-                let (title, unit) = QUANTITIES[i];
+            for (i, &(title, unit)) in QUANTITIES
+                .iter()
+                .enumerate()
+                .skip(row * columns)
+                .take(columns)
+            {
                 let y_label = if unit.is_empty() {
                     title.to_string()
                 } else {

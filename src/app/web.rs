@@ -6,12 +6,29 @@ use wasm_bindgen::JsValue;
 
 thread_local! {
     /// The graphics backend eframe chose (`BrowserWebGpu` or `Gl`).
-    static BACKEND: std::cell::RefCell<String> = const { std::cell::RefCell::new(String::new()) };
+    static BACKEND: std::cell::Cell<&'static str> = const { std::cell::Cell::new("") };
 }
 
 /// Remember which backend the renderer runs on (published with the stats).
-pub fn set_backend(name: String) {
-    BACKEND.with(|b| *b.borrow_mut() = name);
+pub fn set_backend(name: &'static str) {
+    BACKEND.with(|b| b.set(name));
+}
+
+/// The page URL's fragment without `#`, when there is one.
+pub fn location_hash() -> Option<String> {
+    let hash = web_sys::window()?.location().hash().ok()?;
+    let fragment = hash.trim_start_matches('#');
+    (!fragment.is_empty()).then(|| fragment.to_string())
+}
+
+/// Put `fragment` in the address bar without reloading; returns the whole URL.
+pub fn set_location_hash(fragment: &str) -> Option<String> {
+    let window = web_sys::window()?;
+    let history = window.history().ok()?;
+    history
+        .replace_state_with_url(&JsValue::NULL, "", Some(&format!("#{fragment}")))
+        .ok()?;
+    window.location().href().ok()
 }
 
 /// Start the app on `<canvas id="tirelab_canvas">`.
@@ -51,7 +68,8 @@ pub fn start() {
                 &document,
                 &format!(
                     "tirelab could not start: {}",
-                    e.as_string().unwrap_or_else(|| format!("{e:?}"))
+                    e.as_string()
+                        .unwrap_or_else(|| "the browser refused to run it".to_string())
                 ),
                 true,
             ),
@@ -97,6 +115,8 @@ pub fn publish_stats(
     derived: &super::Derived,
     widgets: &super::probe::Probe,
     notice: Option<&str>,
+    link: &str,
+    fit: Option<(f64, f64)>,
 ) {
     let Some(window) = web_sys::window() else {
         return;
@@ -130,11 +150,16 @@ pub fn publish_stats(
         &JsValue::from_str("notice"),
         &notice.map_or(JsValue::NULL, JsValue::from_str),
     );
-    let backend = BACKEND.with(|b| b.borrow().clone());
+    let _ = js_sys::Reflect::set(&obj, &JsValue::from_str("link"), &JsValue::from_str(link));
+    if let Some((rms, initial)) = fit {
+        set("fitRms", rms);
+        set("fitInitialRms", initial);
+    }
+    let backend = BACKEND.with(std::cell::Cell::get);
     let _ = js_sys::Reflect::set(
         &obj,
         &JsValue::from_str("backend"),
-        &JsValue::from_str(&backend),
+        &JsValue::from_str(backend),
     );
     let _ = js_sys::Reflect::set(&window, &JsValue::from_str("tirelabStats"), &obj);
 }

@@ -98,8 +98,89 @@ pub fn show(ui: &mut Ui, derived: &Derived, playback: &mut Playback, show_help: 
     };
     let t_end = runs.runs.dynamic.series.t.last().copied().unwrap_or(0.0);
     controls(ui, playback, t_end);
-    let size = Vec2::new(ui.available_width(), ui.available_height().max(160.0));
+    ui.checkbox(&mut playback.patch, "contact patch δz(ζ, t)").on_hover_text(
+        "Beside the wheels: the N-cell model's bristle deflection along the contact patch at the \
+         playback time, with the lumped model's z and the κ-lumped model's mean z̄ (same setup).",
+    );
+    let patch_height = if playback.patch {
+        (ui.available_height() * 0.4).max(140.0)
+    } else {
+        0.0
+    };
+    let size = Vec2::new(
+        ui.available_width(),
+        (ui.available_height() - patch_height).max(160.0),
+    );
     wheel_canvas(ui, derived, playback.t, size, r);
+    if playback.patch {
+        contact_patch(ui, derived, playback.t, patch_height);
+    }
+}
+
+/// The contact-patch panel: δz(ζ, t) of the N-cell model, the lumped z(t) and the κ-lumped z̄(t).
+fn contact_patch(ui: &mut Ui, derived: &Derived, t: f64, height: f32) {
+    use egui_plot::{HLine, Legend, Line, Plot};
+    /// Millimetres per metre, for the plot's axis.
+    const MM: f64 = 1e3;
+    let patch = match &derived.patch {
+        Some(Ok(p)) => p,
+        Some(Err(e)) => {
+            ui.label(
+                RichText::new(format!("The contact-patch runs failed: {e}")).color(theme::WARN),
+            );
+            return;
+        }
+        None => return,
+    };
+    let Some(lumped) = derived.ok_runs().map(|r| &r.runs.dynamic.series) else {
+        return;
+    };
+    let profiles = &patch.cells.series.profiles;
+    let Some((t_shown, z)) = profiles.nearest(t) else {
+        ui.label("The N-cell run recorded no profile.");
+        return;
+    };
+    let length = patch.cells.setup.lugre.patch_length;
+    let n = z.len().max(1);
+    // upwind cells: z_i is the deflection at ζ_i = iL/N, i = 1..N, and z_0 = 0 at the leading edge
+    let profile: Vec<[f64; 2]> = std::iter::once([0.0, 0.0])
+        .chain(
+            z.iter()
+                .enumerate()
+                .map(|(i, &zi)| [(i + 1) as f64 * length / n as f64, zi * MM]),
+        )
+        .collect();
+    let z_lumped = lumped.at(&lumped.z, t) * MM;
+    let z_kappa = patch.kappa.series.at(&patch.kappa.series.z, t) * MM;
+    let mean = z.iter().sum::<f64>() / n as f64 * MM;
+    Plot::new("contact_patch")
+        .legend(Legend::default())
+        .height(height - 24.0)
+        .x_axis_label("ζ along the patch (m), leading edge at 0")
+        .y_axis_label("deflection (mm)")
+        .include_x(0.0)
+        .include_x(length)
+        .include_y(0.0)
+        .allow_scroll(false)
+        .show(ui, |plot| {
+            plot.line(
+                Line::new(
+                    format!("N-cell δz(ζ), N = {n}, t = {t_shown:.4} s"),
+                    profile,
+                )
+                .color(theme::DYNAMIC)
+                .width(2.0),
+            );
+            plot.hline(
+                HLine::new(format!("N-cell mean = {mean:.3} mm"), mean).color(theme::DYNAMIC),
+            );
+            plot.hline(
+                HLine::new(format!("lumped z = {z_lumped:.3} mm"), z_lumped).color(theme::STATIC),
+            );
+            plot.hline(
+                HLine::new(format!("κ-lumped z̄ = {z_kappa:.3} mm"), z_kappa).color(theme::curve(2)),
+            );
+        });
 }
 
 /// The wgpu picture itself, `size` points large.

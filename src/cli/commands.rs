@@ -5,8 +5,8 @@ use std::fmt::Write as _;
 use clap::{Arg, ArgAction, ArgMatches, Command, value_parser};
 
 use super::CliError;
-use super::output::{Col, Format, csv, json};
 use super::params::{add_param_args, setup_from};
+use crate::export::{Col, Format, csv, json};
 use crate::model::map::{check_slips, even_grid};
 use crate::model::slip::operating_point;
 use crate::model::{Curve, StaticMap};
@@ -96,6 +96,7 @@ pub fn command() -> Command {
                      as the paper's Section 4 does.",
                 ),
         ))
+        .subcommand(super::fit::command())
         .subcommand(Command::new("presets").about("List the named setups and their provenance"))
         .subcommand(add_param_args(
             Command::new("params")
@@ -109,6 +110,7 @@ pub fn dispatch(m: &ArgMatches) -> Result<String, CliError> {
         Some(("map", sub)) => map(sub),
         Some(("sim", sub)) => sim(sub),
         Some(("paper", sub)) => paper(sub),
+        Some(("fit", sub)) => super::fit::run(sub),
         Some(("presets", _)) => Ok(presets_list()),
         Some(("params", sub)) => Ok(setup_from(sub)?.to_json() + "\n"),
         _ => Err(CliError::usage(

@@ -1,18 +1,16 @@
-//! The command line: `tirelab map | sim | paper | presets | params`.
+//! The command line: `tirelab map | sim | paper | fit | presets | params`.
 //!
 //! Every subcommand takes the same parameter flags (named as in MODEL.md) and builds its setup the
 //! same way; output goes to stdout only once it is complete; errors are one sentence on stderr,
 //! with status 2 for bad input and 1 for a run that failed.
 
 mod commands;
-mod output;
+mod fit;
 pub mod params;
 
 use std::ffi::OsString;
 use std::io::Write;
 use std::process::ExitCode;
-
-pub use output::{Col, Format, csv, json};
 
 /// A failure, as one sentence and an exit status.
 #[derive(Debug, Clone, PartialEq)]

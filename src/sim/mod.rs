@@ -2,6 +2,7 @@
 //!
 //! Imports only [`crate::model`].
 
+pub mod chatter;
 pub mod compare;
 pub mod control;
 pub mod integrate;

@@ -1,5 +1,5 @@
-//! CSV and JSON writers for columns of numbers. Everything is formatted into one buffer first, so
-//! a failure never leaves half a table on stdout.
+//! CSV and JSON writers for columns of numbers, shared by the command line and the app's export.
+//! Everything is formatted into one buffer first, so a failure never leaves half a table behind.
 
 use std::fmt::Write as _;
 

@@ -1,0 +1,207 @@
+//! `tirelab fit`: identify a static map's parameters from μ–s data by Levenberg–Marquardt.
+
+use std::fmt::Write as _;
+
+use clap::{Arg, ArgMatches, Command, value_parser};
+
+use super::CliError;
+use super::params::{add_param_args, read_limited_to, setup_from};
+use crate::fit::{self, DATA_BYTES_MAX, Data, Fit, Request};
+use crate::model::presets::surfaces;
+use crate::model::{Curve, StaticMap};
+
+/// Data points sampled from a surface preset when `--surface` stands in for a file.
+const SURFACE_POINTS: &str = "50";
+
+/// The subcommand's arguments.
+pub fn command() -> Command {
+    let surface_names: Vec<&'static str> = surfaces().iter().map(|s| s.0).collect();
+    add_param_args(
+        Command::new("fit")
+            .about("Fit a static map's parameters to μ–s data (Levenberg–Marquardt)")
+            .long_about(
+                "Fits the free parameters of a static map to μ–s data: a CSV file with columns \
+                 s (or slip), mu and optionally v (m/s), or a magic-formula surface preset sampled \
+                 as data (--surface). The other parameters come from the usual flags, --preset \
+                 or --params. Prints the fitted values with their standard errors; --out writes \
+                 the fitted setup as JSON for --params.",
+            )
+            .arg(
+                Arg::new("data")
+                    .value_name("DATA.csv")
+                    .required_unless_present("surface")
+                    .conflicts_with("surface")
+                    .help("μ–s data: columns s (or slip), mu and optionally v"),
+            )
+            .arg(
+                Arg::new("surface")
+                    .long("surface")
+                    .value_parser(surface_names)
+                    .help("Use this magic-formula surface preset, sampled, as the data"),
+            )
+            .arg(
+                Arg::new("points")
+                    .long("points")
+                    .value_name("N")
+                    .value_parser(value_parser!(usize))
+                    .default_value(SURFACE_POINTS)
+                    .requires("surface")
+                    .help("Slips sampled on (0, 1] from --surface"),
+            )
+            .arg(
+                Arg::new("model")
+                    .long("model")
+                    .value_parser(StaticMap::ALL.map(StaticMap::name))
+                    .default_value("distributed")
+                    .help("The map whose parameters are fitted"),
+            )
+            .arg(
+                Arg::new("free")
+                    .long("free")
+                    .value_name("P1,P2,…")
+                    .required(true)
+                    .help("Parameters left free, by name (sigma0, mu_c, mu_s, v_s, theta, L, kappa, B, …)"),
+            )
+            .arg(
+                Arg::new("v")
+                    .long("v")
+                    .value_name("m/s")
+                    .value_parser(value_parser!(f64))
+                    .default_value("20")
+                    .help("Slip reference speed of data points without a v column"),
+            )
+            .arg(
+                Arg::new("out")
+                    .long("out")
+                    .value_name("FILE.json")
+                    .help("Write the fitted setup here (JSON, for --params)"),
+            )
+            .arg(
+                Arg::new("format")
+                    .long("format")
+                    .value_parser(["text", "json"])
+                    .default_value("text")
+                    .help("Report format"),
+            ),
+    )
+}
+
+/// Run it.
+pub fn run(m: &ArgMatches) -> Result<String, CliError> {
+    let setup = setup_from(m)?;
+    let model = m
+        .get_one::<String>("model")
+        .and_then(|n| StaticMap::from_name(n))
+        .unwrap_or(StaticMap::Distributed);
+    let speed = m.get_one::<f64>("v").copied().unwrap_or(20.0);
+    let (data, source) = if let Some(name) = m.get_one::<String>("surface") {
+        let pacejka = surfaces()
+            .into_iter()
+            .find(|s| s.0 == name)
+            .map(|s| s.2)
+            .ok_or_else(|| CliError::usage(format!("unknown surface '{name}'")))?;
+        let mut tire = setup.tire();
+        tire.pacejka = pacejka;
+        let curve = Curve {
+            model: StaticMap::Pacejka,
+            mode: setup.scenario.mode,
+            speed,
+            r: setup.wheel.r,
+        };
+        let points = m.get_one::<usize>("points").copied().unwrap_or(50);
+        (
+            Data::sample(&curve, &tire, points),
+            format!("the {name} magic formula"),
+        )
+    } else {
+        let path = m.get_one::<String>("data").map_or("", String::as_str);
+        let text = read_limited_to(path, DATA_BYTES_MAX as u64)?;
+        let data =
+            fit::parse_csv(text.as_bytes()).map_err(|e| CliError::usage(format!("{path}: {e}")))?;
+        (data, path.to_string())
+    };
+    let free: Vec<String> = m
+        .get_one::<String>("free")
+        .map(|f| {
+            f.split(',')
+                .map(|p| p.trim().replace('-', "_"))
+                .filter(|p| !p.is_empty())
+                .collect()
+        })
+        .unwrap_or_default();
+    let request = Request {
+        model,
+        mode: setup.scenario.mode,
+        speed,
+        free,
+    };
+    let mut result =
+        fit::fit(&setup, &data, &request).map_err(|e| CliError::usage(e.to_string()))?;
+    result.setup.scenario.static_map = model;
+    if let Some(out) = m.get_one::<String>("out") {
+        std::fs::write(out, result.setup.to_json() + "\n")
+            .map_err(|e| CliError::runtime(format!("cannot write {out}: {e}")))?;
+    }
+    Ok(match m.get_one::<String>("format").map(String::as_str) {
+        Some("json") => report_json(&result, model, &source, data.len()),
+        _ => report_text(&result, model, &source, data.len()),
+    })
+}
+
+fn report_text(f: &Fit, model: StaticMap, source: &str, points: usize) -> String {
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        "fit of the {} map to {source} ({points} points)",
+        model.label()
+    );
+    let _ = writeln!(
+        out,
+        "{:<10} {:>14} {:>14} {:>12}  unit",
+        "parameter", "initial", "fitted", "± std err"
+    );
+    for e in &f.estimates {
+        let sd = e
+            .std_error
+            .map_or_else(|| "undetermined".to_string(), |s| format!("{s:.4e}"));
+        let _ = writeln!(
+            out,
+            "{:<10} {:>14.6} {:>14.6} {:>12}  {}",
+            e.key, e.initial, e.value, sd, e.unit
+        );
+    }
+    let _ = writeln!(
+        out,
+        "rms residual |μ|: {:.3e} (before {:.3e}); max {:.3e}; {} evaluations; {}",
+        f.rms,
+        f.initial_rms,
+        f.residuals.iter().fold(0.0_f64, |a, r| a.max(r.abs())),
+        f.evaluations,
+        f.termination
+    );
+    out
+}
+
+fn report_json(f: &Fit, model: StaticMap, source: &str, points: usize) -> String {
+    let estimates: Vec<_> = f
+        .estimates
+        .iter()
+        .map(|e| {
+            serde_json::json!({
+                "key": e.key, "unit": e.unit, "initial": e.initial, "value": e.value, "std_error": e.std_error,
+            })
+        })
+        .collect();
+    let v = serde_json::json!({
+        "model": model.name(),
+        "data": source,
+        "points": points,
+        "estimates": estimates,
+        "rms": f.rms,
+        "initial_rms": f.initial_rms,
+        "evaluations": f.evaluations,
+        "termination": f.termination,
+        "residuals": f.residuals,
+    });
+    serde_json::to_string_pretty(&v).unwrap_or_default() + "\n"
+}

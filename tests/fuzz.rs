@@ -1,0 +1,261 @@
+//! Every parser and entry point against arbitrary and mutated input (proptest; cargo-fuzz needs a
+//! nightly compiler this machine does not have): the command line's arguments, `--params` JSON,
+//! CSV data, permalinks and the saved app state. None may panic; each failure is one sentence.
+//!
+//! Cases per target: `TIRELAB_FUZZ_CASES` (default 2000).
+
+use proptest::prelude::*;
+use tirelab::fit::parse_csv;
+use tirelab::sim::Setup;
+
+fn cases() -> u32 {
+    std::env::var("TIRELAB_FUZZ_CASES")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(2000)
+}
+
+/// A sentence: non-empty, one line, no Rust debug noise.
+fn is_sentence(s: &str) -> bool {
+    !s.trim().is_empty() && !s.contains("panicked") && !s.contains("RUST_BACKTRACE")
+}
+
+/// Bytes that look like a CSV file, often almost valid.
+fn csvish() -> impl Strategy<Value = Vec<u8>> {
+    let cell = prop_oneof![
+        Just("0.1".to_string()),
+        Just("-0.5".to_string()),
+        Just("1e308".to_string()),
+        Just("NaN".to_string()),
+        Just("inf".to_string()),
+        Just("".to_string()),
+        Just("s".to_string()),
+        Just("mu".to_string()),
+        Just("slip".to_string()),
+        Just("v".to_string()),
+        Just("\"x\"".to_string()),
+        "[ -~]{0,6}",
+        (0.0..2.0f64).prop_map(|x| x.to_string()),
+    ];
+    let sep = prop_oneof![Just(","), Just(";"), Just("\t"), Just(" ")];
+    let line = (prop::collection::vec(cell, 0..5), sep).prop_map(|(c, s)| c.join(s));
+    let eol = prop_oneof![Just("\n"), Just("\r\n"), Just("")];
+    (
+        prop::collection::vec(line, 0..12),
+        eol,
+        prop::collection::vec(any::<u8>(), 0..4),
+    )
+        .prop_map(|(lines, eol, junk)| {
+            let mut b = lines.join(eol).into_bytes();
+            if !junk.is_empty() && junk[0] % 4 == 0 {
+                b.extend(junk);
+            }
+            b
+        })
+}
+
+/// A valid setup's JSON with one value replaced by something else.
+fn mutated_setup_json() -> impl Strategy<Value = String> {
+    let text = Setup::default().to_json();
+    let numbers: Vec<(usize, usize)> = {
+        let bytes = text.as_bytes();
+        let mut spans = Vec::new();
+        let mut i = 0;
+        while i < bytes.len() {
+            if bytes[i] == b':' {
+                let start = i + 1;
+                let mut end = start;
+                while end < bytes.len()
+                    && bytes[end] != b','
+                    && bytes[end] != b'\n'
+                    && bytes[end] != b'}'
+                {
+                    end += 1;
+                }
+                spans.push((start, end));
+                i = end;
+            } else {
+                i += 1;
+            }
+        }
+        spans
+    };
+    let replacement = prop_oneof![
+        Just(" -1".to_string()),
+        Just(" 0".to_string()),
+        Just(" 1e999".to_string()),
+        Just(" null".to_string()),
+        Just(" \"ss\"".to_string()),
+        Just(" []".to_string()),
+        Just(" {}".to_string()),
+        Just(" 1e-320".to_string()),
+        Just(" 18446744073709551616".to_string()),
+        Just("".to_string()),
+        "[ -~]{0,8}",
+    ];
+    (0..numbers.len(), replacement).prop_map(move |(k, r)| {
+        let (a, b) = numbers[k];
+        format!("{}{}{}", &text[..a], r, &text[b..])
+    })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: cases(), ..ProptestConfig::default() })]
+
+    #[test]
+    fn csv_import_never_panics(bytes in csvish()) {
+        match parse_csv(&bytes) {
+            Ok(d) => {
+                prop_assert!(!d.is_empty());
+                prop_assert_eq!(d.s.len(), d.mu.len());
+                prop_assert!(d.s.iter().chain(&d.mu).all(|x| x.is_finite()));
+            }
+            Err(e) => prop_assert!(is_sentence(&e.to_string())),
+        }
+    }
+
+    #[test]
+    fn csv_import_takes_arbitrary_bytes(bytes in prop::collection::vec(any::<u8>(), 0..256)) {
+        if let Err(e) = parse_csv(&bytes) {
+            prop_assert!(is_sentence(&e.to_string()));
+        }
+    }
+
+    #[test]
+    fn params_json_mutations_are_refused_or_valid(text in mutated_setup_json()) {
+        match Setup::from_json_strict(&text) {
+            Ok(s) => prop_assert!(s.validate().is_ok()),
+            Err(e) => prop_assert!(is_sentence(&e.to_string()), "{}", e),
+        }
+        match Setup::from_json_lenient(&text) {
+            Ok(s) => prop_assert!(s.validate().is_ok()),
+            Err(e) => prop_assert!(is_sentence(&e.to_string())),
+        }
+    }
+
+    #[test]
+    fn params_json_takes_arbitrary_text(text in "[ -~\n]{0,200}") {
+        if let Err(e) = Setup::from_json_strict(&text) {
+            prop_assert!(is_sentence(&e.to_string()));
+        }
+    }
+}
+
+#[cfg(feature = "cli")]
+mod cli {
+    use super::*;
+    use tirelab::cli::{Done, execute};
+
+    fn arg() -> impl Strategy<Value = String> {
+        prop_oneof![
+            Just("map".to_string()),
+            Just("sim".to_string()),
+            Just("fit".to_string()),
+            Just("paper".to_string()),
+            Just("params".to_string()),
+            Just("presets".to_string()),
+            Just("--sigma0".to_string()),
+            Just("--mu-c".to_string()),
+            Just("--m".to_string()),
+            Just("--cells".to_string()),
+            Just("--kappa".to_string()),
+            Just("--t-end".to_string()),
+            Just("--dt".to_string()),
+            Just("--points".to_string()),
+            Just("--s".to_string()),
+            Just("--free".to_string()),
+            Just("--surface".to_string()),
+            Just("--model".to_string()),
+            Just("--preset".to_string()),
+            Just("--params".to_string()),
+            Just("--format".to_string()),
+            Just("--v".to_string()),
+            Just("--theta".to_string()),
+            Just("--friction".to_string()),
+            Just("NaN".to_string()),
+            Just("-1".to_string()),
+            Just("0".to_string()),
+            Just("1e9".to_string()),
+            Just("0.5".to_string()),
+            Just("ss".to_string()),
+            Just("dry".to_string()),
+            Just("json".to_string()),
+            Just("cells".to_string()),
+            Just("sigma0,mu_c".to_string()),
+            Just("/nonexistent.json".to_string()),
+            "[ -~]{0,6}",
+        ]
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: cases() / 4, ..ProptestConfig::default() })]
+
+        /// Arbitrary argument lists: output, or one sentence with status 1 or 2. Runs are kept
+        /// short so the step budget, not the test, bounds them.
+        #[test]
+        fn command_line_never_panics(args in prop::collection::vec(arg(), 0..7)) {
+            let mut argv = vec!["tirelab".to_string()];
+            argv.extend(args);
+            if argv.iter().any(|a| a == "sim" || a == "paper") {
+                argv.extend(["--t-end".to_string(), "0.01".to_string()]);
+            }
+            match execute(argv) {
+                Ok(Done::Text(_) | Done::Help(_)) => {}
+                Err(e) => {
+                    prop_assert!(e.code == 1 || e.code == 2);
+                    prop_assert!(is_sentence(&e.message) && !e.message.contains('\n'), "{:?}", e.message);
+                }
+            }
+        }
+    }
+}
+
+#[cfg(feature = "app")]
+mod app {
+    use super::*;
+    use tirelab::app::permalink::{decode, encode};
+    use tirelab::app::state::State;
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: cases(), ..ProptestConfig::default() })]
+
+        #[test]
+        fn permalinks_decode_or_explain(link in prop_oneof![
+            "[ -~]{0,40}",
+            "1\\.[A-Za-z0-9_-]{0,60}",
+            "#[0-9]{1,3}\\.[A-Za-z0-9_=-]{0,40}",
+        ]) {
+            let current = State::default();
+            match decode(&link, &current) {
+                Ok(s) => prop_assert!(s.setup.validate().is_ok()),
+                Err(e) => prop_assert!(is_sentence(&e.to_string())),
+            }
+        }
+
+        #[test]
+        fn mutated_links_decode_or_explain(text in mutated_setup_json()) {
+            use base64::Engine as _;
+            let body = format!("{{\"setup\": {text}}}");
+            let link = format!("1.{}", base64::engine::general_purpose::URL_SAFE_NO_PAD.encode(body));
+            match decode(&link, &State::default()) {
+                Ok(s) => {
+                    prop_assert!(s.setup.validate().is_ok());
+                    prop_assert_eq!(decode(&encode(&s), &State::default()).ok(), Some(s));
+                }
+                Err(e) => prop_assert!(is_sentence(&e.to_string())),
+            }
+        }
+
+        #[test]
+        fn saved_state_restores_or_explains(text in prop_oneof![
+            "[ -~]{0,80}",
+            mutated_setup_json().prop_map(|s| format!("{{\"version\": 1, \"setup\": {s}}}")),
+        ]) {
+            let (s, notice) = State::restore(Some(&text));
+            prop_assert!(s.setup.validate().is_ok());
+            if let Some(n) = notice {
+                prop_assert!(is_sentence(&n));
+            }
+        }
+    }
+}
