@@ -31,6 +31,7 @@ const VIEWS = [
   { label: 'μ–s maps', file: 'maps' },
   { label: 'Time histories', file: 'time' },
   { label: 'Wheel (Fig. 6)', file: 'wheel', play: true },
+  { label: 'Controller lab', file: 'controller' },
   { label: 'Fit to data', file: 'fit' },
 ];
 const MIME = { '.html': 'text/html', '.js': 'text/javascript', '.wasm': 'application/wasm',
@@ -253,6 +254,7 @@ async function runBackend(backend, url, serverOrigin) {
   const b = await page2.screenshot({ clip });
   const same = await pixelStats(context, a, b);
   check(same.changed < 0.01, `the linked page draws the same plots (${(100 * same.changed).toFixed(2)} % of pixels differ)`);
+  await page2.goto('about:blank');
   await page2.goto(page.url().split('#')[0] + '#1.not-base64!');
   await page2.waitForFunction(() => (window.tirelabStats?.frames ?? 0) > 0, null, { timeout: 90000, polling: 'raf' });
   const s3 = await stats(page2);

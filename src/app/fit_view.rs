@@ -16,6 +16,8 @@ use crate::sim::Setup;
 
 /// Points of the drawn model curves.
 const CURVE_POINTS: usize = 201;
+/// Room for a plot's axis labels (points).
+const PLOT_LABELS: f32 = 24.0;
 /// Default data points sampled from a surface preset.
 const SURFACE_POINTS: usize = 50;
 
@@ -360,7 +362,10 @@ fn results(ui: &mut Ui, o: &Outcome) {
             ui.end_row();
         }
     });
-    let height = (ui.available_height() - 140.0).max(160.0);
+    // the two plots share what is left: residuals a third, each at least a readable height
+    let left = ui.available_height() - 2.0 * PLOT_LABELS;
+    let height = (left * 2.0 / 3.0).max(120.0);
+    let residual_height = (left / 3.0).max(70.0);
     Plot::new("fit_plot")
         .legend(Legend::default())
         .height(height)
@@ -388,7 +393,7 @@ fn results(ui: &mut Ui, o: &Outcome) {
             );
         });
     Plot::new("fit_residuals")
-        .height(120.0)
+        .height(residual_height)
         .x_axis_label("slip s")
         .y_axis_label("residual")
         .include_x(0.0)

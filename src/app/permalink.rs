@@ -117,7 +117,7 @@ pub fn decode(link: &str, current: &State) -> Result<State, LinkError> {
     }
     let bytes = URL_SAFE_NO_PAD
         .decode(data.trim_end_matches('='))
-        .map_err(|e| LinkError::Damaged(e.to_string()))?;
+        .map_err(|e| LinkError::Damaged(e.to_string().trim_end_matches('.').to_string()))?;
     let patch: Value =
         serde_json::from_slice(&bytes).map_err(|e| LinkError::Damaged(e.to_string()))?;
     if !patch.is_object() {
