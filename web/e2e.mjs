@@ -287,6 +287,30 @@ async function runBackend(backend, url, serverOrigin) {
     check(false, `CSV upload and fit: ${e.message}`);
   }
 
+  // exports arrive as downloads: the setup (JSON for --params) and a PNG of the view
+  for (const name of ['setup', 'png']) {
+    try {
+      await clickWidget(page, 'button:export');
+      const download = page.waitForEvent('download', { timeout: 20000 });
+      await clickWidget(page, `button:export-${name}`);
+      const d = await download;
+      const file = path.join(OUT, `${backend.name}-${d.suggestedFilename()}`);
+      await d.saveAs(file);
+      const bytes = fs.readFileSync(file);
+      if (name === 'setup') {
+        const setup = JSON.parse(bytes.toString('utf8'));
+        check(typeof setup.lugre?.sigma0 === 'number' && typeof setup.wheel?.m === 'number',
+          `Export → Setup downloads ${d.suggestedFilename()} with the parameters (σ0 = ${setup.lugre?.sigma0})`);
+      } else {
+        const png = bytes.subarray(0, 8).toString('hex') === '89504e470d0a1a0a';
+        const w = bytes.readUInt32BE(16), h = bytes.readUInt32BE(20);
+        check(png && w > 300 && h > 200, `Export → PNG downloads ${d.suggestedFilename()} (${w}×${h}, ${bytes.length} bytes)`);
+      }
+    } catch (e) {
+      check(false, `Export → ${name}: ${e.message}`);
+    }
+  }
+
   // the rest starts from the saved state, not from the link
   await page.goto(page.url().split('#')[0]);
   await page.waitForFunction(() => (window.tirelabStats?.frames ?? 0) > 0, null, { timeout: 90000, polling: 'raf' });

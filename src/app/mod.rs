@@ -67,8 +67,8 @@ pub struct TireLab {
     link_text: String,
     /// Where the central view was drawn (the PNG export's region).
     central_rect: egui::Rect,
-    /// A PNG export waiting for its screenshot: file name.
-    pending_shot: Option<String>,
+    /// A PNG export waiting for its screenshot: file name, and whether it was requested.
+    pending_shot: Option<(String, bool)>,
     /// Where the screenshot arrives.
     shot: std::sync::Arc<std::sync::Mutex<Option<std::sync::Arc<egui::ColorImage>>>>,
 }
@@ -335,29 +335,30 @@ impl TireLab {
 
     /// Export the setup, the curves, the runs or a picture of the view.
     fn export_menu(&mut self, ui: &mut Ui) {
-        ui.menu_button("⬇ Export", |ui| {
+        let menu = ui.menu_button("⬇ Export", |ui| {
             let mut out = Vec::new();
-            if ui
-                .button("Setup (JSON)")
-                .on_hover_text(
-                    "Loadable by the command line: tirelab sim --params tirelab-setup.json",
-                )
-                .clicked()
-            {
+            if export_button(
+                ui,
+                "Setup (JSON)",
+                "setup",
+                "Loadable by the command line: tirelab sim --params tirelab-setup.json",
+            ) {
                 out.push(Ok(exports::setup_json(&self.state.setup)));
             }
-            if ui
-                .button("μ–s curves (CSV)")
-                .on_hover_text("The curves of the μ–s view")
-                .clicked()
-            {
+            if export_button(
+                ui,
+                "μ–s curves (CSV)",
+                "curves",
+                "The curves of the μ–s view",
+            ) {
                 out.push(exports::curves_csv(&self.derived.curves));
             }
-            if ui
-                .button("Time series (CSV)")
-                .on_hover_text("Both runs of the time view, the columns of 'tirelab sim'")
-                .clicked()
-            {
+            if export_button(
+                ui,
+                "Time series (CSV)",
+                "runs",
+                "Both runs of the time view, the columns of 'tirelab sim'",
+            ) {
                 self.derived.update_runs(&self.state.setup);
                 match &self.derived.runs {
                     Some(Ok(runs)) => out.extend(exports::runs_csv(runs).into_iter().map(Ok)),
@@ -365,11 +366,12 @@ impl TireLab {
                     None => out.push(Err("the runs have not been computed".to_string())),
                 }
             }
-            if ui
-                .button("This view (PNG)")
-                .on_hover_text("A picture of the plots or the wheel, at the screen's resolution")
-                .clicked()
-            {
+            if export_button(
+                ui,
+                "This view (PNG)",
+                "png",
+                "A picture of the plots or the wheel, at the screen's resolution",
+            ) {
                 let name = format!(
                     "tirelab-{}.png",
                     match self.state.view {
@@ -380,15 +382,10 @@ impl TireLab {
                         View::Fit => "fit",
                     }
                 );
-                self.pending_shot = Some(name);
-                let slot = self.shot.clone();
-                let ctx = ui.ctx().clone();
-                ui.ctx().request_screenshot(move |image| {
-                    if let Ok(mut s) = slot.lock() {
-                        *s = Some(image);
-                    }
-                    ctx.request_repaint();
-                });
+                // the picture is taken next frame, once this menu has closed
+                self.pending_shot = Some((name, false));
+                ui.ctx().request_repaint();
+                ui.close();
             }
             if !out.is_empty() {
                 self.notice = Some(
@@ -401,18 +398,32 @@ impl TireLab {
                 ui.close();
             }
         });
+        probe::record(ui, "button:export", menu.response.rect);
     }
 
     /// Turn a requested screenshot into the PNG of the central view.
     fn take_screenshot(&mut self, ui: &Ui) {
-        if self.pending_shot.is_none() {
-            return;
+        match &mut self.pending_shot {
+            None => return,
+            Some((_, requested)) if !*requested => {
+                *requested = true;
+                let slot = self.shot.clone();
+                let ctx = ui.ctx().clone();
+                ui.ctx().request_screenshot(move |image| {
+                    if let Ok(mut s) = slot.lock() {
+                        *s = Some(image);
+                    }
+                    ctx.request_repaint();
+                });
+                return;
+            }
+            Some(_) => {}
         }
         let image = self.shot.lock().ok().and_then(|mut s| s.take());
         let Some(image) = image else {
             return;
         };
-        let Some(name) = self.pending_shot.take() else {
+        let Some((name, _)) = self.pending_shot.take() else {
             return;
         };
         let ppp = ui.ctx().pixels_per_point();
@@ -499,6 +510,13 @@ impl TireLab {
             self.derived.update_patch(&self.state.setup);
         }
     }
+}
+
+/// A button of the Export menu (its rectangle published as `button:export-{name}`).
+fn export_button(ui: &mut Ui, label: &str, name: &str, hover: &str) -> bool {
+    let r = ui.button(label).on_hover_text(hover);
+    probe::record(ui, format!("button:export-{name}"), r.rect);
+    r.clicked()
 }
 
 impl eframe::App for TireLab {

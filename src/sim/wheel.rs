@@ -267,10 +267,27 @@ impl LinearlyImplicit for WheelSystem {
 
     fn solve(&mut self, b: &mut [f64]) {
         let (bm, bz) = b.split_at_mut(2);
-        // w = (I − cT)⁻¹ b_z, forward sweep, and βᵀw on the way
+        // w = (I − cT)⁻¹ b_z, forward sweep, and βᵀw on the way. Written as
+        // x_i = a·x_{i−1} + d·b_i (a = sub·d, d = 1/diag), only one multiply and one add are on
+        // the serial chain; d·b_i is computed off it. (No `mul_add`: without a hardware FMA,
+        // as on wasm32 and baseline x86-64, it is a library call.)
+        // Cells go in pairs, x_{i+1} = a²·x_{i−1} + (a·d·b_i + d·b_{i+1}), so the chain advances
+        // two cells per multiply-add.
+        let (a, d) = (self.sub * self.diag_inv, self.diag_inv);
+        let a2 = a * a;
         let (mut prev, mut sum) = (0.0, 0.0);
-        for zi in bz.iter_mut() {
-            let x = (*zi + self.sub * prev) * self.diag_inv;
+        let mut pairs = bz.chunks_exact_mut(2);
+        for pair in &mut pairs {
+            let (b0, b1) = (pair[0] * d, pair[1] * d);
+            let x0 = a * prev + b0;
+            let x1 = a2 * prev + (a * b0 + b1);
+            pair[0] = x0;
+            pair[1] = x1;
+            sum += x0 + x1;
+            prev = x1;
+        }
+        for zi in pairs.into_remainder() {
+            let x = a * prev + *zi * d;
             *zi = x;
             sum += x;
             prev = x;
@@ -333,15 +350,17 @@ impl WheelSystem {
                 (p.sigma0 - p.sigma1 * loss) / n,
             )
         };
+        let a = self.sub * self.diag_inv;
         // C_i = ∂ż_i/∂(v, ω) and W = (I − cT)⁻¹ C in one sweep; Σz and z_n for ∂μ/∂(v, ω)
         let (mut z_prev, mut w_prev, mut sum_z, mut sum_w) = (0.0, [0.0; 2], 0.0, [0.0; 2]);
         for (zi, wi) in z.iter().zip(self.w.iter_mut()) {
             let d_vr = 1.0 - loss_r * zi + up_r * z_prev;
             let d_w = -loss_w * zi + up_w * z_prev;
             let col = [-d_vr, r * d_vr + d_w];
+            // as in `solve`: one multiply and one add per component on the serial chain
             *wi = [
-                (col[0] + self.sub * w_prev[0]) * self.diag_inv,
-                (col[1] + self.sub * w_prev[1]) * self.diag_inv,
+                a * w_prev[0] + col[0] * self.diag_inv,
+                a * w_prev[1] + col[1] * self.diag_inv,
             ];
             w_prev = *wi;
             sum_w[0] += w_prev[0];
