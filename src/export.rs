@@ -22,6 +22,19 @@ pub struct Col<'a> {
     pub data: &'a [f64],
 }
 
+/// The columns of a run's time series (what `tirelab sim` prints).
+pub fn series_cols(series: &crate::sim::Series) -> Vec<Col<'_>> {
+    series
+        .columns()
+        .iter()
+        .map(|c| Col {
+            name: c.name,
+            unit: c.unit,
+            data: c.data,
+        })
+        .collect()
+}
+
 /// A JSON number: shortest round-trip digits; non-finite values as `null` (JSON has none).
 fn json_number(out: &mut String, x: f64) {
     if x.is_finite() {

@@ -2,7 +2,7 @@
 //! and both runs' time series as CSV, and a view as PNG (from egui's screenshot event).
 
 use super::derived::{CurveData, Runs};
-use crate::export::{Col, csv};
+use crate::export::{Col, csv, series_cols};
 use crate::sim::{Series, Setup};
 
 /// One export: file name, MIME type and contents.
@@ -67,16 +67,7 @@ pub fn curves_csv(curves: &[CurveData]) -> Result<Export, String> {
 }
 
 fn series_csv(series: &Series) -> String {
-    let cols: Vec<Col<'_>> = series
-        .columns()
-        .iter()
-        .map(|c| Col {
-            name: c.name,
-            unit: c.unit,
-            data: c.data,
-        })
-        .collect();
-    csv(&cols)
+    csv(&series_cols(series))
 }
 
 /// Both runs' time series (the columns of `tirelab sim`), one file each.

@@ -6,7 +6,7 @@ use clap::{Arg, ArgAction, ArgMatches, Command, value_parser};
 
 use super::CliError;
 use super::params::{add_param_args, setup_from};
-use crate::export::{Col, Format, csv, json};
+use crate::export::{Col, Format, csv, json, series_cols};
 use crate::model::map::{check_slips, even_grid};
 use crate::model::slip::operating_point;
 use crate::model::{Curve, StaticMap};
@@ -235,16 +235,7 @@ fn sim(m: &ArgMatches) -> Result<String, CliError> {
     if m.get_flag("summary") {
         return Ok(summary_text(&r));
     }
-    let cols: Vec<Col<'_>> = r
-        .series
-        .columns()
-        .iter()
-        .map(|c| Col {
-            name: c.name,
-            unit: c.unit,
-            data: c.data,
-        })
-        .collect();
+    let cols = series_cols(&r.series);
     Ok(match format_of(m) {
         Format::Csv => csv(&cols),
         Format::Json => {
