@@ -56,6 +56,8 @@ pub struct TimeCurves {
     pub surface_speed: Vec<PlotPoint>,
     /// The run's path on the μ–s plane, `(s, μ)` with μ signed like v_r.
     pub path: Vec<PlotPoint>,
+    /// The same path as `(s, |μ|)`, for the μ–s view's |μ| mode.
+    pub path_abs: Vec<PlotPoint>,
     /// The sliding variable's phase portrait `(S, Ṡ)`, Ṡ by differences of the samples.
     pub phase: Vec<PlotPoint>,
 }
@@ -95,6 +97,12 @@ impl TimeCurves {
                 .iter()
                 .zip(&s.mu)
                 .map(|(&slip, &mu)| PlotPoint::new(slip, mu))
+                .collect(),
+            path_abs: s
+                .s
+                .iter()
+                .zip(&s.mu)
+                .map(|(&slip, &mu)| PlotPoint::new(slip, mu.abs()))
                 .collect(),
         }
     }

@@ -24,11 +24,6 @@ impl Picker {
         self.slot.borrow_mut().take()
     }
 
-    /// Whether this platform has a file picker (the browser's).
-    pub fn available() -> bool {
-        cfg!(target_arch = "wasm32")
-    }
-
     /// Open the browser's file picker for a text file of at most `limit` bytes; the result
     /// arrives in [`Self::take`] and repaints `ctx`.
     #[cfg(target_arch = "wasm32")]
@@ -40,10 +35,6 @@ impl Picker {
             });
         }
     }
-
-    /// Natively the path field and drag-and-drop stand in for a picker.
-    #[cfg(not(target_arch = "wasm32"))]
-    pub fn open(&self, _ctx: &egui::Context, _limit: usize) {}
 }
 
 /// Take a dropped file: natively read now (at most `limit` bytes); in the browser its bytes
@@ -88,17 +79,12 @@ fn too_large(limit: usize) -> String {
     format!("the file is larger than {} MiB", limit >> 20)
 }
 
-/// Read the file at `path` natively (at most `limit` bytes).
+/// Read the file at `path` natively (at most `limit` bytes); the browser has its picker instead.
+#[cfg(not(target_arch = "wasm32"))]
 pub fn read_path(path: &str, limit: usize) -> Picked {
     let name = std::path::Path::new(path)
         .file_name()
         .map_or_else(|| path.to_string(), |n| n.to_string_lossy().into_owned());
-    #[cfg(target_arch = "wasm32")]
-    let bytes = {
-        let _ = limit;
-        Err("the browser opens files through 'Open…' or by dropping them on the page".to_string())
-    };
-    #[cfg(not(target_arch = "wasm32"))]
     let bytes = match std::fs::metadata(path) {
         Err(e) => Err(format!("cannot open {path}: {e}")),
         Ok(m) if m.len() > limit as u64 => Err(too_large(limit)),

@@ -316,7 +316,8 @@ fn data_row(ui: &mut Ui, lab: &mut FitLab, settings: &mut FitSettings) {
         .response
         .labelled_by(label.id)
         .on_hover_text("The μ–s data to fit: a surface preset of the magic formula, or the loaded file");
-        if Picker::available() {
+        #[cfg(target_arch = "wasm32")]
+        {
             let open = ui.button("Open CSV…").on_hover_text(
                 "A CSV file with columns s (or slip), mu and optionally v (m/s); it stays on this computer",
             );
@@ -324,7 +325,9 @@ fn data_row(ui: &mut Ui, lab: &mut FitLab, settings: &mut FitSettings) {
             if open.clicked() {
                 lab.picker.open(ui.ctx(), DATA_BYTES_MAX);
             }
-        } else {
+        }
+        #[cfg(not(target_arch = "wasm32"))]
+        {
             ui.add(egui::TextEdit::singleline(&mut lab.path).hint_text("path/to/data.csv").desired_width(180.0));
             if ui.button("Load").clicked() {
                 let p = files::read_path(lab.path.trim(), DATA_BYTES_MAX);

@@ -2,7 +2,7 @@
 //! the optimal slip and the desired slip.
 
 use egui::{RichText, Ui};
-use egui_plot::{Legend, Line, LineStyle, Plot, PlotPoint, Points, VLine};
+use egui_plot::{Legend, Line, LineStyle, Plot, Points, VLine};
 
 use super::derived::Derived;
 use super::help;
@@ -171,19 +171,19 @@ pub fn show(
             if maps.paths
                 && let Some(runs) = derived.ok_runs()
             {
-                let shown = |p: &[PlotPoint]| -> Vec<[f64; 2]> {
-                    p.iter()
-                        .map(|q| [q.x, if magnitude { q.y.abs() } else { q.y }])
-                        .collect()
+                let (fixed, dynamic) = if magnitude {
+                    (&runs.fixed_curves.path_abs, &runs.dynamic_curves.path_abs)
+                } else {
+                    (&runs.fixed_curves.path, &runs.dynamic_curves.path)
                 };
                 plot.line(
-                    Line::new("static run (s, μ)", shown(&runs.fixed_curves.path))
+                    Line::new("static run (s, μ)", fixed.as_slice())
                         .color(theme::STATIC)
                         .style(LineStyle::dashed_loose())
                         .width(1.5),
                 );
                 plot.line(
-                    Line::new("dynamic run (s, μ)", shown(&runs.dynamic_curves.path))
+                    Line::new("dynamic run (s, μ)", dynamic.as_slice())
                         .color(theme::DYNAMIC)
                         .width(2.0),
                 );

@@ -71,6 +71,8 @@ pub struct TireLab {
     pending_shot: Option<(String, bool)>,
     /// Where the screenshot arrives.
     shot: std::sync::Arc<std::sync::Mutex<Option<std::sync::Arc<egui::ColorImage>>>>,
+    /// The permalink of the last state it was computed for.
+    link: Option<(State, String)>,
 }
 
 impl TireLab {
@@ -144,6 +146,7 @@ impl TireLab {
             central_rect: egui::Rect::NOTHING,
             pending_shot: None,
             shot: std::sync::Arc::default(),
+            link: None,
         }
     }
 
@@ -293,10 +296,18 @@ impl TireLab {
         }
     }
 
+    /// The permalink fragment of the current state, encoded again only when the state changed.
+    fn link_fragment(&mut self) -> &str {
+        if self.link.as_ref().is_none_or(|(s, _)| *s != self.state) {
+            self.link = Some((self.state.clone(), permalink::encode(&self.state)));
+        }
+        self.link.as_ref().map_or("", |(_, f)| f.as_str())
+    }
+
     /// "Copy link" and "Open link": the whole setup as a URL (see [`permalink`]).
     fn link_menu(&mut self, ui: &mut Ui) {
         let menu = ui.menu_button("Link", |ui| {
-            let fragment = permalink::encode(&self.state);
+            let fragment = self.link_fragment().to_string();
             let copy = ui
                 .button("Copy link to this setup")
                 .on_hover_text("The URL reopens exactly this setup, view and settings");
@@ -590,14 +601,17 @@ impl eframe::App for TireLab {
         self.save_state(Some(ui.ctx()), false);
         let widgets = probe::take(ui.ctx());
         #[cfg(target_arch = "wasm32")]
-        web::publish_stats(
-            self.frame_ms,
-            &self.derived,
-            &widgets,
-            self.notice.as_deref(),
-            &permalink::encode(&self.state),
-            self.fit.rms(),
-        );
+        {
+            self.link_fragment();
+            web::publish_stats(
+                self.frame_ms,
+                &self.derived,
+                &widgets,
+                self.notice.as_deref(),
+                self.link.as_ref().map_or("", |(_, f)| f.as_str()),
+                self.fit.rms(),
+            );
+        }
         let _ = widgets;
     }
 

@@ -124,7 +124,7 @@ pub fn run(m: &ArgMatches) -> Result<String, CliError> {
         .get_one::<String>("free")
         .map(|f| {
             f.split(',')
-                .map(|p| p.trim().replace('-', "_"))
+                .map(|p| p.trim().to_string())
                 .filter(|p| !p.is_empty())
                 .collect()
         })

@@ -136,7 +136,7 @@ pub fn free_params() -> Vec<FreeParam> {
         .collect()
 }
 
-/// The parameter called `name`.
+/// The parameter called `name` (its key, or the key with `-` for `_` as on the command line).
 pub fn find_param(name: &str) -> Option<FreeParam> {
     free_params()
         .into_iter()
@@ -330,17 +330,12 @@ pub fn fit(setup: &Setup, data: &Data, req: &Request) -> Result<Fit, FitError> {
             req.speed
         )));
     }
-    let all = free_params();
     let mut free = Vec::new();
     for name in &req.free {
-        let p = all
-            .iter()
-            .find(|p| p.key == name.as_str())
-            .copied()
-            .ok_or_else(|| {
-                let known: Vec<_> = all.iter().map(|p| p.key).collect();
-                FitError::Unknown(name.clone(), known.join(", "))
-            })?;
+        let p = find_param(name).ok_or_else(|| {
+            let known: Vec<_> = free_params().iter().map(|p| p.key).collect();
+            FitError::Unknown(name.clone(), known.join(", "))
+        })?;
         if !p.enters(req.model) {
             return Err(FitError::NotInModel(name.clone(), req.model.label()));
         }
